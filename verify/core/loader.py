@@ -1,0 +1,487 @@
+"""The scheme-file loader: TOML (stdlib tomllib) -> Paper, with errors that name the field.
+
+The file format is documented in docs/scheme-files.md.  Every string that stands for a
+number or formula goes through the whitelist parser of :mod:`verify.core.expr`; nothing
+in a file is evaluated as code.  Schemes may come from included catalogue files.
+"""
+from __future__ import annotations
+
+import re
+import tomllib
+from pathlib import Path
+from typing import Any, Callable, Mapping
+
+import sympy
+
+from .errors import InputError, Where
+from .expr import (BUILTIN_CONSTANTS, BUILTIN_FUNCTIONS, ExprError, parse_expr_safe,
+                   parse_list_safe, parse_printed_decimal)
+from .scheme import (Claim, Domain, Paper, Parameter, Rule, Scheme, expression_function,
+                     lagrange_function)
+
+__all__ = ["load_paper", "exact_value", "parse_domain", "ValueReader", "Z"]
+
+Z = sympy.Symbol("z")
+_IDENT = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+RESERVED = {"z"} | set(BUILTIN_CONSTANTS) | set(BUILTIN_FUNCTIONS)
+MAX_FILE_BYTES = 2_000_000
+
+FLOAT_HINT = ("a float where an exact value is needed: write it as a fraction in a string "
+              "(\"1/50\") or, for a printed decimal, as {approx = \"0.02\"}")
+
+
+def _type_name(value) -> str:
+    return {bool: "boolean", int: "integer", float: "float", str: "string", list: "array",
+            dict: "table"}.get(type(value), type(value).__name__)
+
+
+def exact_value(value, where: Where, symbols=None, functions=None) -> sympy.Expr:
+    """An exact number or formula from a TOML value (integer or expression string)."""
+    if isinstance(value, bool):
+        raise InputError(where, "expected a number, got a boolean")
+    if isinstance(value, int):
+        return sympy.Integer(value)
+    if isinstance(value, float):
+        raise InputError(where, FLOAT_HINT)
+    if isinstance(value, str):
+        try:
+            return parse_expr_safe(value, symbols, functions)
+        except ExprError as err:
+            raise InputError(where, str(err)) from None
+    raise InputError(where, f"expected a number or an expression string, got {_type_name(value)}")
+
+
+def parse_domain(value, where: Where, symbols=None) -> Domain:
+    """'(0, 1/50)', '[0, 1]', '(0, pi/3]' -> Domain."""
+    if not isinstance(value, str):
+        raise InputError(where, f"expected an interval string such as \"(0, 1/50)\", got {_type_name(value)}")
+    text = value.strip()
+    if len(text) < 5 or text[0] not in "([" or text[-1] not in ")]" or text.count(",") != 1:
+        raise InputError(where, f"expected an interval such as \"(0, 1/50)\" or \"[0, pi/3)\", got {value!r}")
+    lo_text, hi_text = text[1:-1].split(",")
+    lo = exact_value(lo_text, where, symbols)
+    hi = exact_value(hi_text, where, symbols)
+    if not (lo.is_number and hi.is_number and lo.is_real and hi.is_real):
+        raise InputError(where, "interval bounds must be real numbers")
+    if bool(lo > hi):
+        raise InputError(where, f"empty interval: lower bound {lo} exceeds upper bound {hi}")
+    return Domain(lo, hi, text[0] == "[", text[-1] == "]")
+
+
+class ValueReader:
+    """Typed access to a TOML table; every error names the field; unknown keys are errors."""
+
+    def __init__(self, table, where: Where, symbols=None, functions=None):
+        if not isinstance(table, dict):
+            raise InputError(where, f"expected a table, got {_type_name(table)}")
+        self.table = table
+        self.where = where
+        self.symbols = symbols or {}
+        self.functions = functions or {}
+        self.used: set[str] = set()
+
+    def has(self, key) -> bool:
+        return key in self.table
+
+    def raw(self, key, default=None):
+        self.used.add(key)
+        return self.table.get(key, default)
+
+    def _get(self, key, required):
+        self.used.add(key)
+        if key not in self.table:
+            if required:
+                raise InputError(self.where.at(key), "missing required field")
+            return None
+        return self.table[key]
+
+    def string(self, key, required=True, default=None, choices=None) -> str | None:
+        value = self._get(key, required)
+        if value is None:
+            return default
+        if not isinstance(value, str):
+            raise InputError(self.where.at(key), f"expected a string, got {_type_name(value)}")
+        if choices is not None and value not in choices:
+            raise InputError(self.where.at(key),
+                             f"unknown value {value!r}; expected one of: {', '.join(sorted(choices))}")
+        return value
+
+    def integer(self, key, required=True, default=None, minimum=None) -> int | None:
+        value = self._get(key, required)
+        if value is None:
+            return default
+        if isinstance(value, float):
+            raise InputError(self.where.at(key), "expected an integer, got a float")
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise InputError(self.where.at(key), f"expected an integer, got {_type_name(value)}")
+        if minimum is not None and value < minimum:
+            raise InputError(self.where.at(key), f"must be >= {minimum}, got {value}")
+        return value
+
+    def boolean(self, key, required=True, default=None) -> bool | None:
+        value = self._get(key, required)
+        if value is None:
+            return default
+        if not isinstance(value, bool):
+            raise InputError(self.where.at(key), f"expected true or false, got {_type_name(value)}")
+        return value
+
+    def exact(self, key, required=True, default=None, symbols=None) -> sympy.Expr | None:
+        value = self._get(key, required)
+        if value is None:
+            return default
+        return exact_value(value, self.where.at(key), {**self.symbols, **(symbols or {})},
+                           self.functions)
+
+    def number(self, key, required=True, default=None):
+        """An exact value, or a printed decimal written as {approx = "5.75"}."""
+        value = self._get(key, required)
+        if value is None:
+            return default
+        if isinstance(value, dict):
+            sub = ValueReader(value, self.where.at(key))
+            text = sub.string("approx")
+            sub.finish()
+            try:
+                return parse_printed_decimal(text)
+            except ExprError as err:
+                raise InputError(self.where.at(key).at("approx"), str(err)) from None
+        return exact_value(value, self.where.at(key), self.symbols, self.functions)
+
+    def exact_list(self, key, required=True, symbols=None, min_length=0) -> list | None:
+        """An array of exact values, or one string list expression such as "[1, 2, 1]/4"."""
+        value = self._get(key, required)
+        if value is None:
+            return None
+        where = self.where.at(key)
+        syms = {**self.symbols, **(symbols or {})}
+        if isinstance(value, str):
+            try:
+                items = parse_list_safe(value, syms, self.functions)
+            except ExprError as err:
+                raise InputError(where, str(err)) from None
+        elif isinstance(value, list):
+            items = [exact_value(v, where.at(f"[{i}]"), syms, self.functions)
+                     for i, v in enumerate(value)]
+        else:
+            raise InputError(where, f"expected an array or a list expression, got {_type_name(value)}")
+        if len(items) < min_length:
+            raise InputError(where, f"expected at least {min_length} value(s), got {len(items)}")
+        return items
+
+    def integer_list(self, key, required=True, min_length=0) -> list[int] | None:
+        value = self._get(key, required)
+        if value is None:
+            return None
+        where = self.where.at(key)
+        if not isinstance(value, list):
+            raise InputError(where, f"expected an array of integers, got {_type_name(value)}")
+        for i, v in enumerate(value):
+            if isinstance(v, bool) or not isinstance(v, int):
+                raise InputError(where.at(f"[{i}]"), f"expected an integer, got {_type_name(v)}")
+        if len(value) < min_length:
+            raise InputError(where, f"expected at least {min_length} value(s), got {len(value)}")
+        return list(value)
+
+    def string_list(self, key, required=True) -> list[str] | None:
+        value = self._get(key, required)
+        if value is None:
+            return None
+        where = self.where.at(key)
+        if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+            raise InputError(where, "expected an array of strings")
+        return list(value)
+
+    def table_of(self, key, required=False) -> dict | None:
+        value = self._get(key, required)
+        if value is None:
+            return None
+        if not isinstance(value, dict):
+            raise InputError(self.where.at(key), f"expected a table, got {_type_name(value)}")
+        return value
+
+    def sub(self, key, required=True) -> "ValueReader | None":
+        value = self.table_of(key, required)
+        if value is None:
+            return None
+        return ValueReader(value, self.where.at(key), self.symbols, self.functions)
+
+    def finish(self):
+        unknown = sorted(set(self.table) - self.used)
+        if unknown:
+            raise InputError(self.where.at(unknown[0]), "unknown field")
+
+
+# --------------------------------------------------------------------------- schemes
+def _read_parameters(reader: ValueReader) -> dict[str, Parameter]:
+    table = reader.table_of("parameters") or {}
+    params = {}
+    for name, spec in table.items():
+        where = reader.where.at(f"parameters.{name}")
+        if not _IDENT.match(name) or name in RESERVED:
+            raise InputError(where, f"parameter name {name!r} is not allowed (reserved or not an identifier)")
+        sub = ValueReader(spec, where)
+        domain_text = sub.raw("domain")
+        domain = parse_domain(domain_text, where.at("domain")) if domain_text is not None else None
+        note = sub.string("note", required=False, default="")
+        sub.finish()
+        params[name] = Parameter(name, sympy.Symbol(name, real=True), domain, note)
+    return params
+
+
+def _read_functions(reader: ValueReader, symbols) -> dict[str, Callable]:
+    table = reader.table_of("functions") or {}
+    functions = {}
+    for name, spec in table.items():
+        where = reader.where.at(f"functions.{name}")
+        if not _IDENT.match(name) or name in RESERVED or name in symbols:
+            raise InputError(where, f"function name {name!r} is not allowed (reserved, taken or not an identifier)")
+        sub = ValueReader(spec, where, symbols, functions)
+        kind = sub.string("kind", choices={"lagrange", "expression"})
+        if kind == "lagrange":
+            nodes = sub.integer_list("nodes", min_length=2)
+            if len(set(nodes)) != len(nodes):
+                raise InputError(where.at("nodes"), "nodes must be distinct")
+            functions[name] = lagrange_function(nodes)
+        else:
+            args = sub.string_list("arguments")
+            for a in args:
+                if not _IDENT.match(a) or a in RESERVED:
+                    raise InputError(where.at("arguments"), f"argument name {a!r} is not allowed")
+            arg_symbols = {a: sympy.Symbol(a) for a in args}
+            body = sub.exact("expression", symbols=arg_symbols)
+            functions[name] = expression_function(name, list(arg_symbols.values()), body)
+        sub.finish()
+    return functions
+
+
+def laurent_terms(expr: sympy.Expr, where: Where) -> dict[int, sympy.Expr]:
+    """Split an expression into {power of z: coefficient}; it must be a Laurent polynomial."""
+    terms: dict[int, sympy.Expr] = {}
+    for term in sympy.Add.make_args(sympy.expand(expr)):
+        coeff, power = term.as_coeff_exponent(Z)
+        if coeff.has(Z) or not power.is_Integer:
+            raise InputError(where, f"not a Laurent polynomial in z (term {term})")
+        terms[int(power)] = terms.get(int(power), sympy.Integer(0)) + coeff
+    return {i: c for i, c in terms.items() if c != 0}
+
+
+def _read_scheme(key: str, table, file: str) -> Scheme:
+    where = Where(file, scheme=key)
+    if not _IDENT.match(key.replace("-", "_")):
+        raise InputError(where, f"scheme key {key!r} must be an identifier (letters, digits, - and _)")
+    reader = ValueReader(table, where)
+    name = reader.string("name", required=False, default=key)
+    arity = reader.integer("arity")
+    if arity < 2:
+        raise InputError(where.at("arity"), f"arity must be >= 2, got {arity}")
+    params = _read_parameters(reader)
+    symbols = {p.name: p.symbol for p in params.values()}
+    functions = _read_functions(reader, symbols)
+    reader.symbols, reader.functions = symbols, functions
+    forms = [f for f in ("mask", "symbol", "rules") if reader.has(f)]
+    if len(forms) != 1:
+        raise InputError(where, "give exactly one of 'mask', 'symbol' or 'rules'"
+                         + (f" (found {', '.join(forms)})" if forms else ""))
+    rules = None
+    if forms[0] == "mask":
+        sub = reader.sub("mask")
+        lowest = sub.integer("lowest")
+        coeffs = sub.exact_list("coefficients", min_length=1)
+        scale = sub.exact("scale", required=False, default=sympy.Integer(1))
+        sub.finish()
+        mask = {lowest + i: sympy.expand(c * scale) for i, c in enumerate(coeffs)}
+    elif forms[0] == "symbol":
+        expr = reader.exact("symbol", symbols={"z": Z})
+        mask = laurent_terms(expr, where.at("symbol"))
+    else:
+        rules, mask = _read_rules(reader, arity)
+    mask = {i: c for i, c in mask.items() if c != 0}
+    if not mask:
+        raise InputError(where.at(forms[0]), "the mask is empty or all zero")
+    note = reader.string("note", required=False, default="")
+    citation = reader.string("citation", required=False, default="")
+    reader.finish()
+    return Scheme(key, name, arity, mask, params, forms[0], file, rules, note, citation)
+
+
+def _read_rules(reader: ValueReader, arity: int):
+    where = reader.where.at("rules")
+    raw = reader.raw("rules")
+    if not isinstance(raw, list) or not raw:
+        raise InputError(where, "expected a non-empty array of rule tables")
+    rules, mask, seen = [], {}, set()
+    for n, spec in enumerate(raw):
+        sub = ValueReader(spec, where.at(f"[{n}]"), reader.symbols, reader.functions)
+        residue = sub.integer("residue", minimum=0)
+        if residue >= arity:
+            raise InputError(sub.where.at("residue"), f"residue must be in 0..{arity - 1}")
+        if residue in seen:
+            raise InputError(sub.where.at("residue"), f"residue {residue} is given twice")
+        seen.add(residue)
+        offsets = sub.integer_list("offsets", min_length=1)
+        weights = sub.exact_list("weights", min_length=1)
+        if len(offsets) != len(weights):
+            raise InputError(sub.where.at("weights"),
+                             f"{len(weights)} weights for {len(offsets)} offsets")
+        if len(set(offsets)) != len(offsets):
+            raise InputError(sub.where.at("offsets"), "offsets must be distinct")
+        sub.finish()
+        rules.append(Rule(residue, tuple(offsets), tuple(sympy.expand(w) for w in weights)))
+        for t, w in zip(offsets, weights):
+            mask[residue - arity * t] = sympy.expand(w)
+    if seen != set(range(arity)):
+        missing = sorted(set(range(arity)) - seen)
+        raise InputError(where, f"no rule for residue(s) {missing}: give one rule per residue 0..{arity - 1}")
+    return tuple(sorted(rules, key=lambda r: r.residue)), mask
+
+
+# --------------------------------------------------------------------------- claims
+_CLAIM_FIELDS = {"id", "kind", "scheme", "location", "quote", "stated", "at", "domain",
+                 "depends_on", "note"}
+
+
+def _read_claim(n: int, table, file: str, schemes: Mapping[str, Scheme]) -> Claim:
+    if not isinstance(table, dict):
+        raise InputError(Where(file, field=f"claims[{n}]"), "expected a table")
+    cid = table.get("id")
+    if not isinstance(cid, str) or not cid.strip():
+        raise InputError(Where(file, field=f"claims[{n}].id"), "missing or empty claim id")
+    where = Where(file, claim=cid)
+    reader = ValueReader(table, where)
+    reader.used.add("id")
+    kind = reader.string("kind")
+    scheme_key = reader.string("scheme", required=False)
+    scheme = None
+    if scheme_key is not None:
+        if scheme_key not in schemes:
+            raise InputError(where.at("scheme"), f"unknown scheme {scheme_key!r}; "
+                             f"known: {', '.join(sorted(schemes)) or 'none'}")
+        scheme = schemes[scheme_key]
+    location = reader.string("location")
+    quote = reader.string("quote")
+    if not quote.strip():
+        raise InputError(where.at("quote"), "the verbatim quote must not be empty")
+    stated = reader.table_of("stated", required=True)
+    at, domain = {}, {}
+    for field_name, target in (("at", at), ("domain", domain)):
+        values = reader.table_of(field_name) or {}
+        for pname, raw in values.items():
+            fwhere = where.at(f"{field_name}.{pname}")
+            if scheme is None or pname not in scheme.parameters:
+                raise InputError(fwhere, f"unknown parameter {pname!r}"
+                                 + (f" of scheme {scheme.key}" if scheme else " (the claim names no scheme)"))
+            if field_name == "at":
+                value = exact_value(raw, fwhere)
+                if not value.is_number:
+                    raise InputError(fwhere, "a parameter value must be a number")
+                pdom = scheme.parameters[pname].domain
+                if pdom is not None and not pdom.contains(value):
+                    raise InputError(fwhere, f"value {value} lies outside the parameter's domain {pdom}")
+                target[pname] = value
+            else:
+                target[pname] = parse_domain(raw, fwhere)
+    depends = reader.string_list("depends_on", required=False) or []
+    note = reader.string("note", required=False, default="")
+    reader.finish()
+    return Claim(cid, kind, scheme_key, location, quote, stated, at, domain, tuple(depends),
+                 note, file)
+
+
+# --------------------------------------------------------------------------- files
+def _read_toml(path: Path, display: str) -> dict:
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise InputError(Where(display), "no such file") from None
+    except IsADirectoryError:
+        raise InputError(Where(display), "is a directory, not a scheme file") from None
+    except OSError as err:
+        raise InputError(Where(display), f"cannot read: {err.strerror}") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise InputError(Where(display), f"file larger than {MAX_FILE_BYTES} bytes")
+    try:
+        return tomllib.loads(data.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise InputError(Where(display), "not UTF-8 text") from None
+    except tomllib.TOMLDecodeError as err:
+        raise InputError(Where(display), f"malformed TOML: {err}") from None
+
+
+def _read_schemes(data: dict, display: str) -> dict[str, Scheme]:
+    table = data.get("schemes", {})
+    if not isinstance(table, dict):
+        raise InputError(Where(display, field="schemes"), "expected a table of schemes")
+    return {key: _read_scheme(key, spec, display) for key, spec in table.items()}
+
+
+def load_catalogue(path: Path, display: str, _stack=()) -> dict[str, Scheme]:
+    data = _read_toml(path, display)
+    unknown = sorted(set(data) - {"catalogue", "schemes", "include"})
+    if unknown:
+        raise InputError(Where(display, field=unknown[0]), "unknown top-level field in a catalogue file")
+    schemes = _included(data, path, display, _stack)
+    for key, s in _read_schemes(data, display).items():
+        if key in schemes:
+            raise InputError(Where(display, scheme=key), "scheme defined twice")
+        schemes[key] = s
+    return schemes
+
+
+def _included(data, path: Path, display: str, stack) -> dict[str, Scheme]:
+    includes = data.get("include", [])
+    if not isinstance(includes, list) or not all(isinstance(i, str) for i in includes):
+        raise InputError(Where(display, field="include"), "expected an array of relative file paths")
+    schemes: dict[str, Scheme] = {}
+    for inc in includes:
+        target = (path.parent / inc).resolve()
+        if target in stack or target == path.resolve():
+            raise InputError(Where(display, field="include"), f"circular include of {inc!r}")
+        for key, s in load_catalogue(target, inc, stack + (path.resolve(),)).items():
+            if key in schemes:
+                raise InputError(Where(display, field="include"), f"scheme {key!r} defined twice")
+            schemes[key] = s
+    return schemes
+
+
+def load_paper(path: str | Path) -> Paper:
+    """Load and validate one paper's scheme file (claims' stated fields are validated by kind later)."""
+    path = Path(path)
+    display = path.name
+    data = _read_toml(path, display)
+    unknown = sorted(set(data) - {"paper", "include", "schemes", "claims"})
+    if unknown:
+        raise InputError(Where(display, field=unknown[0]), "unknown top-level field")
+    if "paper" not in data:
+        raise InputError(Where(display, field="paper"), "missing [paper] table")
+    meta = ValueReader(data["paper"], Where(display, field="paper"))
+    pid = meta.string("id")
+    title = meta.string("title")
+    source = meta.string("source")
+    authors = meta.string_list("authors", required=False) or []
+    year = meta.integer("year", required=False)
+    venue = meta.string("venue", required=False, default="")
+    meta.string("note", required=False)
+    meta.finish()
+    schemes = _included(data, path, display, ())
+    for key, s in _read_schemes(data, display).items():
+        if key in schemes:
+            raise InputError(Where(display, scheme=key), "scheme defined both here and in an included file")
+        schemes[key] = s
+    raw_claims = data.get("claims", [])
+    if not isinstance(raw_claims, list):
+        raise InputError(Where(display, field="claims"), "expected an array of claim tables ([[claims]])")
+    claims, ids = [], set()
+    for n, table in enumerate(raw_claims):
+        claim = _read_claim(n, table, display, schemes)
+        if claim.id in ids:
+            raise InputError(claim.where("id"), "duplicate claim id")
+        ids.add(claim.id)
+        claims.append(claim)
+    for claim in claims:
+        for dep in claim.depends_on:
+            if dep not in ids:
+                raise InputError(claim.where("depends_on"), f"unknown claim {dep!r}")
+            if dep == claim.id:
+                raise InputError(claim.where("depends_on"), "a claim cannot depend on itself")
+    return Paper(pid, title, tuple(authors), year, venue, source, display, schemes, claims)

@@ -1,0 +1,170 @@
+"""The scheme model: arity, an exact (possibly parametric) mask, parameters with domains.
+
+A mask is a map index -> sympy expression in the scheme's parameters.  Instantiating
+the parameters with exact rationals gives a :class:`~verify.core.laurent.Laurent`.
+Weight functions that papers define weights through (Lagrange polynomials, named
+polynomial expressions) are built here so that scheme files stay declarative.
+
+>>> L = lagrange_function([-1, 0, 1, 2])
+>>> L(sympy.Integer(-1), sympy.Rational(1, 6))
+-55/1296
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Mapping
+
+import sympy
+
+from .errors import InputError, Where
+from .laurent import Laurent, to_fmpq
+
+__all__ = ["Domain", "Parameter", "Rule", "Scheme", "Claim", "Paper", "lagrange_function",
+           "expression_function"]
+
+
+@dataclass(frozen=True)
+class Domain:
+    """An interval of a real parameter, bounds exact (rational or symbolic such as pi/3)."""
+    lower: sympy.Expr
+    upper: sympy.Expr
+    lower_closed: bool
+    upper_closed: bool
+
+    def contains(self, value) -> bool:
+        above = value >= self.lower if self.lower_closed else value > self.lower
+        below = value <= self.upper if self.upper_closed else value < self.upper
+        return bool(above) and bool(below)
+
+    def is_point(self) -> bool:
+        return self.lower == self.upper
+
+    def __str__(self):
+        return (("[" if self.lower_closed else "(") + f"{self.lower}, {self.upper}"
+                + ("]" if self.upper_closed else ")"))
+
+
+@dataclass(frozen=True)
+class Parameter:
+    name: str
+    symbol: sympy.Symbol
+    domain: Domain | None
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Rule:
+    """f^{k+1}_{m i + residue} = sum_r weights[r] f^k_{i + offsets[r]}."""
+    residue: int
+    offsets: tuple[int, ...]
+    weights: tuple[sympy.Expr, ...]
+
+
+@dataclass
+class Scheme:
+    key: str
+    name: str
+    arity: int
+    mask: dict[int, sympy.Expr]
+    parameters: dict[str, Parameter]
+    definition: str                     # 'rules' | 'mask' | 'symbol'
+    file: str
+    rules: tuple[Rule, ...] | None = None
+    note: str = ""
+    citation: str = ""
+    _cache: dict = field(default_factory=dict, repr=False, compare=False)
+
+    @property
+    def is_parametric(self) -> bool:
+        return bool(self.parameters)
+
+    def substitutions(self, values: Mapping[str, sympy.Expr] | None) -> dict:
+        values = dict(values or {})
+        missing = [p for p in self.parameters if p not in values]
+        if missing:
+            raise KeyError(f"no value for parameter(s) {', '.join(missing)} of scheme {self.key}")
+        return {self.parameters[k].symbol: v for k, v in values.items() if k in self.parameters}
+
+    def laurent(self, values: Mapping[str, sympy.Expr] | None = None) -> Laurent:
+        """The exact symbol at the given parameter values (cached)."""
+        key = tuple(sorted((k, str(v)) for k, v in (values or {}).items()))
+        if key not in self._cache:
+            subs = self.substitutions(values)
+            terms = {}
+            for i, expr in self.mask.items():
+                value = expr.subs(subs) if subs else expr
+                if not value.is_Rational:
+                    value = sympy.simplify(value)
+                if not value.is_Rational:
+                    raise ValueError(f"mask coefficient a_{i} of scheme {self.key} is not rational "
+                                     f"at {dict(values or {})}: {value}")
+                terms[i] = to_fmpq(value)
+            self._cache[key] = Laurent.from_dict(terms)
+        return self._cache[key]
+
+
+@dataclass(frozen=True)
+class Claim:
+    """A claim of a paper as encoded in its scheme file (the stated part only)."""
+    id: str
+    kind: str
+    scheme: str | None
+    location: str
+    quote: str
+    stated: Mapping
+    at: Mapping[str, sympy.Expr]
+    domain: Mapping[str, Domain]
+    depends_on: tuple[str, ...]
+    note: str
+    file: str
+
+    def where(self, field: str | None = None) -> Where:
+        return Where(self.file, claim=self.id, field=field)
+
+
+@dataclass
+class Paper:
+    id: str
+    title: str
+    authors: tuple[str, ...]
+    year: int | None
+    venue: str
+    source: str
+    file: str
+    schemes: dict[str, Scheme]
+    claims: list[Claim]
+
+
+def lagrange_function(nodes) -> Callable:
+    """L(k, x) = prod_{j != k} (x - j)/(k - j), the fundamental Lagrange polynomial of node k."""
+    nodes = [sympy.Integer(n) if isinstance(n, int) else n for n in nodes]
+
+    def L(k, x):
+        if k not in nodes:
+            raise ValueError(f"{k} is not one of the nodes {nodes}")
+        value = sympy.Integer(1)
+        for j in nodes:
+            if j != k:
+                value *= (x - j) / (k - j)
+        return sympy.expand(value)
+
+    return L
+
+
+def expression_function(name: str, arguments: list[sympy.Symbol], body: sympy.Expr) -> Callable:
+    """A function given by an expression in its arguments (substitution, never evaluation)."""
+
+    def f(*args):
+        if len(args) != len(arguments):
+            raise ValueError(f"{name} takes {len(arguments)} argument(s), got {len(args)}")
+        return sympy.expand(body.subs(dict(zip(arguments, args)), simultaneous=True))
+
+    return f
+
+
+def where_scheme(file: str, key: str, field: str | None = None) -> Where:
+    return Where(file, scheme=key, field=field)
+
+
+def fail(where: Where, message: str):
+    raise InputError(where, message)
