@@ -1,0 +1,129 @@
+"""Symbol conditions of a stationary m-ary scheme with mask symbol a(z).
+
+Implements the standard necessary conditions and factorisations (Dyn and Levin,
+"Subdivision schemes in geometric modelling", Acta Numerica 2002; Hassan et al.,
+CAGD 19 (2002) for the ternary case):
+
+* sub-mask sums sum_j a_{r + m j} (all equal to 1 for a convergent scheme);
+* a(1) = m and a(w^j) = 0 at the nontrivial m-th roots of unity, exactly;
+* the number k of smoothing factors with a(z) = ((1 + z + ... + z^(m-1)) / m)^k b(z);
+* the divided-difference schemes a_n(z) = (m z^(m-1) / (1 + ... + z^(m-1)))^n a(z);
+* the interpolating test a_{r + m j} = delta_{j, j0}.
+
+>>> from verify.core.laurent import Laurent
+>>> chaikin = Laurent.from_coeffs([1, 3, 3, 1], lowest=-2) / 4
+>>> submask_sums(chaikin, 2)
+[1, 1]
+>>> smoothing_factor_count(chaikin, 2)
+3
+>>> difference_mask(chaikin, 2, 1)
+Laurent([1/2, 1, 1/2], lowest=-1)
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import flint
+
+from ..core.laurent import CyclotomicNumber, Laurent
+
+__all__ = ["submask_sums", "symbol_values", "smoothing_factor_count", "difference_mask",
+           "NotDivisible", "interpolating_residue", "check_arity"]
+
+
+class NotDivisible(ArithmeticError):
+    """The smoothing factor does not divide the symbol: the difference scheme does not exist."""
+
+    def __init__(self, order: int, remainder: Laurent):
+        super().__init__(f"(1+...+z^(m-1)) does not divide the symbol at step {order}; "
+                         f"remainder {remainder}")
+        self.order = order
+        self.remainder = remainder
+
+
+def check_arity(m: int) -> None:
+    if not isinstance(m, int) or m < 2:
+        raise ValueError(f"arity must be an integer >= 2, got {m!r}")
+
+
+def submask_sums(a: Laurent, m: int) -> list[flint.fmpq]:
+    """[sum_j a_{r + m j} for r = 0 .. m-1]."""
+    check_arity(m)
+    sums = [flint.fmpq(0)] * m
+    for i, c in a.terms().items():
+        sums[i % m] += c
+    return sums
+
+
+def symbol_values(a: Laurent, m: int) -> list[CyclotomicNumber]:
+    """[a(w^j) for j = 0 .. m-1] with w = exp(2 pi i / m), exact."""
+    check_arity(m)
+    return [a.at_root_of_unity(m, j) for j in range(m)]
+
+
+def smoothing_factor_count(a: Laurent, m: int, limit: int = 64) -> int:
+    """Largest k <= limit with (1 + z + ... + z^(m-1))^k dividing a(z) exactly."""
+    check_arity(m)
+    if a.is_zero():
+        raise ValueError("the zero symbol has no smoothing factors")
+    k = 0
+    current = a
+    while k < limit:
+        q, r = current.divmod_cyclic(m)
+        if not r.is_zero():
+            break
+        current, k = q, k + 1
+    return k
+
+
+def difference_mask(a: Laurent, m: int, n: int) -> Laurent:
+    """a_n(z) = (m z^(m-1) / (1 + ... + z^(m-1)))^n a(z); raises NotDivisible."""
+    check_arity(m)
+    current = a
+    for step in range(1, n + 1):
+        q, r = current.divmod_cyclic(m)
+        if not r.is_zero():
+            raise NotDivisible(step, r)
+        current = q * Laurent.monomial(m - 1, m)
+    return current
+
+
+def interpolating_residue(a: Laurent, m: int):
+    """The residue r and index i0 with a_{r + m j} = delta_{j, j0}, or None.
+
+    A scheme is interpolating when one of its rules copies an old point.
+    """
+    check_arity(m)
+    for r in range(m):
+        terms = {i: c for i, c in a.terms().items() if (i - r) % m == 0}
+        if len(terms) == 1:
+            (i, c), = terms.items()
+            if c == 1:
+                return r, i
+    return None
+
+
+@dataclass(frozen=True)
+class FactorChain:
+    """The chain a = a_0, a_1, ..., a_k of divided-difference symbols."""
+    arity: int
+    masks: tuple[Laurent, ...]
+    blocked_remainder: Laurent | None   # remainder when dividing a_k once more
+
+    @property
+    def factors(self) -> int:
+        return len(self.masks) - 1
+
+
+def factor_chain(a: Laurent, m: int, limit: int = 64) -> FactorChain:
+    """All divided-difference symbols that exist, plus the remainder that stops the chain."""
+    check_arity(m)
+    masks = [a]
+    remainder = None
+    while len(masks) <= limit:
+        q, r = masks[-1].divmod_cyclic(m)
+        if not r.is_zero():
+            remainder = r
+            break
+        masks.append(q * Laurent.monomial(m - 1, m))
+    return FactorChain(m, tuple(masks), remainder)
