@@ -1,0 +1,94 @@
+"""Run a paper's claims: validate every claim up front, then derive each verdict."""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any, Callable
+
+from ..analysis.stationary import Budget
+from ..core.errors import InputError
+from ..core.loader import ValueReader
+from ..core.scheme import Claim, Paper
+from . import kinds  # noqa: F401  (registers the claim kinds)
+from .base import KINDS, CheckContext, Kind
+from .verdict import Result
+
+
+class InternalError(RuntimeError):
+    """A bug in a checker (not bad input): reported with the claim it happened in."""
+
+
+@dataclass(frozen=True)
+class PreparedClaim:
+    claim: Claim
+    kind: Kind
+    stated: Any
+
+
+@dataclass(frozen=True)
+class ClaimOutcome:
+    claim: Claim
+    result: Result
+    seconds: float
+
+
+@dataclass(frozen=True)
+class PaperAudit:
+    paper: Paper
+    outcomes: tuple[ClaimOutcome, ...]
+
+
+def prepare(paper: Paper) -> list[PreparedClaim]:
+    """Validate kinds, schemes, parameter values and stated fields; raise InputError."""
+    prepared = []
+    for claim in paper.claims:
+        kind = KINDS.get(claim.kind)
+        if kind is None:
+            raise InputError(claim.where("kind"), f"unknown kind {claim.kind!r}; known kinds: "
+                             + ", ".join(sorted(KINDS)))
+        scheme = paper.schemes.get(claim.scheme) if claim.scheme else None
+        if kind.needs_scheme and scheme is None:
+            raise InputError(claim.where("scheme"), f"a '{claim.kind}' claim needs a scheme")
+        if claim.domain and kind.needs_instance:
+            raise InputError(claim.where("domain"), f"a '{claim.kind}' claim is about one scheme: "
+                             "fix the parameters with 'at' instead of a domain")
+        if scheme is not None and kind.needs_scheme:
+            free = [p for p in scheme.parameters if p not in claim.at and p not in claim.domain]
+            if free and not kind.free_parameters_allowed:
+                raise InputError(claim.where("at"), f"scheme {scheme.key} has parameter(s) "
+                                 f"{', '.join(free)}: give their values in 'at'")
+            if not claim.domain and not free:
+                try:
+                    scheme.laurent(claim.at)
+                except ValueError as err:
+                    raise InputError(claim.where("at"), str(err)) from None
+        reader = ValueReader(claim.stated, claim.where("stated"))
+        stated = kind.parse(reader, claim, scheme, paper)
+        reader.finish()
+        prepared.append(PreparedClaim(claim, kind, stated))
+    return prepared
+
+
+def audit(paper: Paper, budget: Budget | None = None,
+          progress: Callable[[int, int, Claim, Result, float], None] | None = None,
+          debug: bool = False) -> PaperAudit:
+    prepared = prepare(paper)
+    budget = budget or Budget()
+    cache: dict = {}
+    outcomes = []
+    for n, item in enumerate(prepared, start=1):
+        ctx = CheckContext(paper, item.claim, budget, cache)
+        start = time.perf_counter()
+        try:
+            result = item.kind.check(ctx, item.stated)
+        except Exception as err:
+            if debug:
+                raise
+            raise InternalError(f"{paper.file}: claim {item.claim.id}: internal error in the "
+                                f"'{item.claim.kind}' checker: {type(err).__name__}: {err} "
+                                "(rerun with --debug for the traceback)") from err
+        seconds = time.perf_counter() - start
+        outcomes.append(ClaimOutcome(item.claim, result, seconds))
+        if progress is not None:
+            progress(n, len(prepared), item.claim, result, seconds)
+    return PaperAudit(paper, tuple(outcomes))

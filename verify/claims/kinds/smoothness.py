@@ -1,0 +1,263 @@
+"""Claims about norms of difference schemes, contractivity, convergence and C^k."""
+from __future__ import annotations
+
+import operator
+
+import sympy
+
+from ..base import (Kind, bad, discrepancy, fmt, gap, inconclusive, matches, rat, refuted,
+                    register, verified)
+from ..verdict import Method
+
+RELATIONS = {"< 1": operator.lt, "<= 1": operator.le, "> 1": operator.gt, ">= 1": operator.ge}
+BUDGET_HINT = ("raise the budget (--max-steps for ||((1/m) S_n)^L||, --max-word-length for "
+               "products of transition matrices)")
+
+
+def _range_inconclusive(ctx):
+    names = ", ".join(f"{k} in {v}" for k, v in ctx.claim.domain.items())
+    return inconclusive({"domain": names},
+                        [f"the claim is made for a parameter range ({names}); certifying a range "
+                         "needs interval arithmetic over the parameter, which this version does not "
+                         "do; give a point with 'at' to check one member"])
+
+
+def describe_test(t, m) -> list[str]:
+    """Readable derivation of one contractivity test of (1/m) S_n."""
+    n = t.order
+    if not t.exists:
+        return [f"a_{n} does not exist (too few smoothing factors): the test of (1/{m}) S_{n} "
+                "does not apply"]
+    lines = []
+    c = t.contractivity
+    norms = ", ".join(f"L={L}: {v}" for L, v in enumerate(c.norms, start=1))
+    if c.is_contractive:
+        lines.append(f"||((1/{m}) S_{n})^L||_inf: {norms}; < 1 at L = {c.contractive_at}, "
+                     f"so (1/{m}) S_{n} is contractive (exact)")
+    else:
+        lines.append(f"||((1/{m}) S_{n})^L||_inf >= 1 for L = 1..{c.max_steps}: {norms}")
+    if t.lower_bound is not None:
+        lb = t.lower_bound
+        word = "".join(str(e) for e in lb.word)
+        lines.append(f"joint spectral radius of the transition matrices of (1/{m}) S_{n} >= "
+                     f"rho(T_{word})^(1/{len(lb.word)}) = {lb.ball}"
+                     + (" (rho = 1 exactly: unimodular eigenvalue from a cyclotomic factor)"
+                        if lb.radius.exactly_one else "")
+                     + f"; {lb.words_tried} product(s) of length <= {lb.max_length} tried")
+        if lb.at_least_one:
+            lines.append(f"hence ||((1/{m}) S_{n})^L||_inf >= 1 for every L: no L exists (certified)")
+    return lines
+
+
+@register
+class NormKind(Kind):
+    name = "norm"
+    summary = "||((1/m) S_n)^L||_inf (n = 0: ||S^L||), its residue sums, and a comparison with 1"
+
+    def parse(self, reader, claim, scheme, paper):
+        order = reader.integer("difference", required=False, default=0, minimum=0)
+        steps = reader.integer("steps", required=False, default=1, minimum=1)
+        if steps > 16:
+            bad(claim, "stated.steps", "L > 16 is beyond the exact norm's size limit")
+        value = reader.number("value", required=False)
+        sums = reader.exact_list("sums", required=False)
+        relation = reader.string("relation", required=False, choices=set(RELATIONS))
+        if value is None and sums is None and relation is None:
+            bad(claim, "stated", "give at least one of 'value', 'sums' and 'relation'")
+        return {"order": order, "steps": steps, "value": value, "sums": sums, "relation": relation}
+
+    def check(self, ctx, stated):
+        an = ctx.analysis()
+        n, L, m = stated["order"], stated["steps"], an.m
+        if n > an.factors:
+            return refuted({"smoothing_factors": an.factors},
+                           [f"a_{n} does not exist: only {an.factors} smoothing factor(s)"],
+                           f"S_{n} does not exist")
+        result = an.norm(n, L)
+        op = f"((1/{m}) S_{n})" if n else "S"
+        name = f"||{op}^{L}||_inf" if L > 1 else f"||{op}||_inf"
+        distinct = result.distinct_sums()
+        info = {"norm": str(result.value), "norm_decimal": f"{float(result.value):.6g}",
+                "distinct_residue_sums": [str(s) for s in distinct]}
+        evidence = [f"{name} = max over {m ** L} residue classes of the {L}-step symbol = "
+                    f"{result.value} (exact); distinct class sums {fmt(distinct)}"]
+        wrong = []
+        if stated["value"] is not None and not matches(stated["value"], result.value):
+            wrong.append(f"{name} = {result.value}, stated {fmt(stated['value'])}")
+        if stated["sums"] is not None:
+            ssums = sorted(set(sympy.Rational(s) for s in stated["sums"]))
+            if ssums != [rat(s) for s in distinct]:
+                wrong.append(f"the class sums are {fmt(distinct)}, stated {fmt(ssums)}")
+        relation_ok = True
+        if stated["relation"] is not None:
+            relation_ok = RELATIONS[stated["relation"]](rat(result.value), 1)
+            evidence.append(f"{result.value} {stated['relation']}: "
+                            + ("holds" if relation_ok else "does not hold"))
+        if not relation_ok:
+            return refuted(info, evidence + wrong,
+                           f"{name} = {result.value}, which is not {stated['relation']}")
+        if wrong:
+            if stated["relation"] is not None:
+                return discrepancy(info, evidence + wrong, "; ".join(wrong))
+            return refuted(info, evidence + wrong, "; ".join(wrong))
+        return verified(info, evidence)
+
+
+@register
+class ContractivityKind(Kind):
+    name = "contractivity"
+    summary = "(1/m) S_n is contractive (some ||((1/m) S_n)^L|| < 1) or not (no such L)"
+
+    def parse(self, reader, claim, scheme, paper):
+        order = reader.integer("difference", minimum=1)
+        contractive = reader.boolean("contractive")
+        return {"order": order, "contractive": contractive}
+
+    def check(self, ctx, stated):
+        an = ctx.analysis()
+        t = an.test(stated["order"])
+        evidence = describe_test(t, an.m)
+        info = {"status": t.status}
+        if t.contractivity is not None and t.contractivity.is_contractive:
+            info["contractive_at_L"] = t.contractivity.contractive_at
+        if t.lower_bound is not None:
+            info["jsr_lower_bound"] = str(t.lower_bound.ball)
+        method = Method.CERTIFIED if t.status == "not-contractive" and not t.lower_bound.radius.exactly_one \
+            else Method.EXACT
+        if t.status == "undecided":
+            return inconclusive(info, evidence + [BUDGET_HINT])
+        holds = t.status == "contractive"
+        if t.status == "no-difference-scheme":
+            holds = False
+        if holds == stated["contractive"]:
+            return verified(info, evidence, method)
+        return refuted(info, evidence, f"(1/{an.m}) S_{stated['order']} is "
+                       + ("contractive" if holds else "not contractive"), method)
+
+
+def _smoothness_result(ctx, k: int, maximal: bool):
+    an = ctx.analysis()
+    sm = an.smoothness
+    evidence = []
+    for t in sm.tests:
+        evidence.extend(describe_test(t, an.m))
+    certified = sm.certified_class
+    info = {"certified_class": certified, "smoothing_factors": an.factors}
+    if certified >= 0:
+        evidence.append(f"hence the scheme is C^{certified} (contractivity of (1/{an.m}) S_{certified + 1})")
+    nxt = sm.next_test
+    if nxt is not None and nxt.status in ("not-contractive", "no-difference-scheme"):
+        evidence.append(f"the difference test cannot give C^{certified + 1}")
+    if certified >= k:
+        if maximal and certified > k:
+            return discrepancy(info, evidence, f"the scheme is C^{certified}, more than the stated C^{k}")
+        return verified(info, evidence)
+    if nxt is not None and nxt.status == "undecided":
+        return inconclusive(info, evidence + [BUDGET_HINT])
+    reason = nxt.status if nxt is not None else "no-difference-scheme"
+    return gap(info, evidence + [
+        f"C^{k} is not established: the test of (1/{an.m}) S_{certified + 2} gives '{reason}'; "
+        "the failure of this sufficient condition disproves smoothness only for a basic limit "
+        "function with stable shifts"],
+        f"the scheme is certified C^{certified}" if certified >= 0 else "convergence is not established")
+
+
+@register
+class SmoothnessKind(Kind):
+    name = "smoothness"
+    summary = "the scheme is C^k (by contractivity of (1/m) S_{k+1}); 'maximal' = stated as its class"
+    needs_instance = False
+
+    def parse(self, reader, claim, scheme, paper):
+        k = reader.integer("class", minimum=0)
+        maximal = reader.boolean("maximal", required=False, default=False)
+        return {"class": k, "maximal": maximal}
+
+    def check(self, ctx, stated):
+        if ctx.claim.domain:
+            return _range_inconclusive(ctx)
+        return _smoothness_result(ctx, stated["class"], stated["maximal"])
+
+
+@register
+class ConvergenceKind(Kind):
+    name = "convergence"
+    summary = "the scheme converges uniformly ((1/m) S_1 contractive)"
+
+    def parse(self, reader, claim, scheme, paper):
+        return {}
+
+    def check(self, ctx, stated):
+        return _smoothness_result(ctx, 0, False)
+
+
+@register
+class NotSmoothKind(Kind):
+    name = "not-smooth"
+    summary = "the scheme is not C^k (argued from the failure of the contractivity test)"
+
+    def parse(self, reader, claim, scheme, paper):
+        return {"class": reader.integer("class", minimum=0)}
+
+    def check(self, ctx, stated):
+        an = ctx.analysis()
+        k = stated["class"]
+        t = an.test(k + 1)
+        evidence = describe_test(t, an.m)
+        info = {"status": t.status}
+        if t.lower_bound is not None:
+            info["jsr_lower_bound"] = str(t.lower_bound.ball)
+        if t.status == "contractive":
+            return refuted(info, evidence + [f"hence the scheme is C^{k}"],
+                           f"the scheme is C^{k}")
+        if t.status == "undecided":
+            return inconclusive(info, evidence + [BUDGET_HINT])
+        method = Method.EXACT if t.lower_bound is None or t.lower_bound.radius.exactly_one \
+            else Method.CERTIFIED
+        return gap(info, evidence + [
+            f"the contractivity test is only sufficient: its failure shows that it cannot prove "
+            f"C^{k}, and disproves C^{k} only when the basic limit function has stable shifts, "
+            "which the argument does not establish"],
+            f"no L gives ||((1/{an.m}) S_{k + 1})^L|| < 1, so the difference test cannot give C^{k}; "
+            f"'not C^{k}' needs in addition the stability of the basic limit function", method)
+
+
+@register
+class OptimalParameterKind(Kind):
+    """'The parameter value p gives the highest smoothness in the family.'
+
+    Deciding optimality needs the smoothness as a function of the parameter, certified
+    over the whole range; this version derives the certified class at the claimed value
+    and at the stated comparison values, and says so when that does not decide.
+    """
+    name = "optimal-parameter"
+    summary = "a parameter value that maximises the smoothness of a family"
+    needs_instance = False
+    free_parameters_allowed = True
+
+    def parse(self, reader, claim, scheme, paper):
+        name = reader.string("parameter")
+        if name not in scheme.parameters:
+            bad(claim, "stated.parameter", f"scheme {scheme.key} has no parameter {name!r}")
+        value = reader.exact("value")
+        others = reader.exact_list("compare_with", required=False) or []
+        for field, v in [("value", value)] + [(f"compare_with[{i}]", o) for i, o in enumerate(others)]:
+            dom = scheme.parameters[name].domain
+            if not v.is_number or (dom is not None and not dom.contains(v)):
+                bad(claim, f"stated.{field}", f"{v} is not a number in the parameter's domain {dom}")
+        return {"parameter": name, "value": value, "others": others}
+
+    def check(self, ctx, stated):
+        name = stated["parameter"]
+        evidence, info = [], {}
+        best = ctx.analysis(ctx.claim.scheme, {name: stated["value"]}).smoothness.certified_class
+        info[f"{name}={stated['value']}"] = best
+        evidence.append(f"at {name} = {stated['value']}: certified C^{best}")
+        for v in stated["others"]:
+            c = ctx.analysis(ctx.claim.scheme, {name: v}).smoothness.certified_class
+            info[f"{name}={v}"] = c
+            evidence.append(f"at {name} = {v}: certified C^{c}")
+        evidence.append("optimality over the whole parameter range needs a certified regularity "
+                        "(Hoelder exponent) as a function of the parameter, which this version "
+                        "does not compute; the classes above do not decide it")
+        return inconclusive(info, evidence)

@@ -1,0 +1,218 @@
+"""Claims about supports and the parametrisation of a scheme's points."""
+from __future__ import annotations
+
+import sympy
+
+from ...analysis.support import level_support
+from ..base import (Kind, bad, discrepancy, fmt, fmt_interval, matches, rat, refuted, register,
+                    verified)
+
+K = sympy.Symbol("k", integer=True, nonnegative=True)
+I = sympy.Symbol("i", integer=True)
+
+
+def _same_in_k(stated, derived) -> bool:
+    return sympy.simplify(sympy.expand(stated - derived)) == 0
+
+
+def closed_level_offset(an):
+    """c_k = -tau (1 - m^-k)/(m - 1) as a sympy expression in k."""
+    return rat(an.parameter_shift) * (1 - sympy.Integer(an.m) ** (-K))
+
+
+@register
+class SupportKind(Kind):
+    name = "support"
+    summary = "support of the basic limit function, in the natural (tau) or standard parametrisation"
+
+    def parse(self, reader, claim, scheme, paper):
+        lo = reader.number("lower")
+        hi = reader.number("upper")
+        param = reader.string("parametrisation", required=False, default="natural",
+                              choices={"natural", "standard"})
+        return {"lower": lo, "upper": hi, "parametrisation": param}
+
+    def check(self, ctx, stated):
+        an = ctx.analysis()
+        std = an.limit_support
+        nat = an.shifted_limit_support
+        lo_a, hi_a = an.mask_support
+        evidence = [f"supp(a) = [{lo_a}, {hi_a}]; in the parametrisation i/{an.m}^k the basic limit "
+                    f"function has support [{lo_a}/{an.m - 1}, {hi_a}/{an.m - 1}] = {fmt_interval(*std)}",
+                    f"tau = a'(1)/{an.m} = {an.tau}; the natural parametrisation shifts by "
+                    f"-tau/{an.m - 1} = {an.parameter_shift}: support {fmt_interval(*nat)}"]
+        info = {"standard": fmt_interval(*std), "natural": fmt_interval(*nat), "tau": str(an.tau)}
+        target, other = (nat, std) if stated["parametrisation"] == "natural" else (std, nat)
+        ok = matches(stated["lower"], target[0]) and matches(stated["upper"], target[1])
+        if ok:
+            return verified(info, evidence)
+        other_ok = matches(stated["lower"], other[0]) and matches(stated["upper"], other[1])
+        if other_ok:
+            evidence.append("the stated interval is the support in the other parametrisation")
+        return refuted(info, evidence, f"the support is {fmt_interval(*target)} "
+                       f"({stated['parametrisation']} parametrisation)")
+
+
+@register
+class SupportSizeKind(Kind):
+    name = "support-size"
+    summary = "length of the support of the basic limit function"
+
+    def parse(self, reader, claim, scheme, paper):
+        return {"size": reader.number("size")}
+
+    def check(self, ctx, stated):
+        an = ctx.analysis()
+        lo, hi = an.mask_support
+        size = an.support_size
+        evidence = [f"supp(a) = [{lo}, {hi}]; support size ({hi} - ({lo}))/{an.m - 1} = {size}"]
+        info = {"size": str(size)}
+        if matches(stated["size"], size):
+            return verified(info, evidence)
+        return refuted(info, evidence, f"the support has size {size}")
+
+
+@register
+class MaskSupportKind(Kind):
+    name = "mask-support"
+    summary = "first and last index of the nonzero mask coefficients (= supp(S delta))"
+
+    def parse(self, reader, claim, scheme, paper):
+        return {"lower": reader.integer("lower"), "upper": reader.integer("upper")}
+
+    def check(self, ctx, stated):
+        lo, hi = ctx.analysis().mask_support
+        info = {"mask_support": f"[{lo}, {hi}]"}
+        evidence = [f"the nonzero coefficients of a run from a_{lo} to a_{hi}"]
+        if (stated["lower"], stated["upper"]) == (lo, hi):
+            return verified(info, evidence)
+        return refuted(info, evidence, f"supp(a) = [{lo}, {hi}]")
+
+
+@register
+class LevelSupportKind(Kind):
+    name = "level-support"
+    summary = "supp(S^k delta) as formulas in the level k"
+    variables = ("k",)
+
+    def parse(self, reader, claim, scheme, paper):
+        syms = {"k": K}
+        return {"lower": reader.exact("lower", symbols=syms), "upper": reader.exact("upper", symbols=syms)}
+
+    def check(self, ctx, stated):
+        an = ctx.analysis()
+        m = an.m
+        lo, hi = an.mask_support
+        factor = (sympy.Integer(m) ** K - 1) / (m - 1)
+        derived = (lo * factor, hi * factor)
+        evidence = [f"supp(S^k delta) = supp(a) + {m} supp(S^(k-1) delta) gives "
+                    f"[{sympy.simplify(derived[0])}, {sympy.simplify(derived[1])}]"]
+        # cross-check the closed form by actual refinement of delta
+        from ...core.laurent import Laurent
+        power = Laurent.one()
+        for k in range(1, 5):
+            power = an.a * power.substitute_power(m)
+            assert (power.low, power.high) == level_support(an.a, m, k)
+        evidence.append("checked against S^k delta computed by refinement for k = 1..4")
+        info = {"lower": str(sympy.simplify(derived[0])), "upper": str(sympy.simplify(derived[1]))}
+        if _same_in_k(stated["lower"], derived[0]) and _same_in_k(stated["upper"], derived[1]):
+            return verified(info, evidence)
+        return refuted(info, evidence, f"supp(S^k delta) = [{info['lower']}, {info['upper']}]")
+
+
+@register
+class ParametrisationKind(Kind):
+    name = "parametrisation"
+    summary = "x_i^k = c_k + i/m^k, the points in which the scheme reproduces linear functions"
+    variables = ("k",)
+
+    def parse(self, reader, claim, scheme, paper):
+        return {"offset": reader.exact("offset", symbols={"k": K}),
+                "level_shift": reader.integer("level_shift", required=False, default=0, minimum=0)}
+
+    def check(self, ctx, stated):
+        an = ctx.analysis()
+        m = an.m
+        derived = closed_level_offset(an)
+        shift = stated["level_shift"]
+        evidence = [f"tau = a'(1)/{m} = {an.tau}; c_k = -tau (1 - {m}^-k)/{m - 1} = {sympy.simplify(derived)}"]
+        # x^k is mapped to x^(k+1) by every rule: sum_t a_{j - m t} x^k_{i+t} = x^(k+1)_{m i + j}
+        x = lambda level_offset, level, idx: level_offset + idx / sympy.Integer(m) ** level
+        rules_ok = True
+        for j in range(m):
+            lhs = sum(rat(c) * x(derived, K, I + (j - idx) // m)
+                      for idx, c in an.a.terms().items() if (j - idx) % m == 0)
+            rhs = x(derived.subs(K, K + 1), K + 1, m * I + j)
+            if not _same_in_k(lhs, rhs):
+                rules_ok = False
+                evidence.append(f"rule {j} does not map x^k to x^(k+1)")
+        if rules_ok:
+            evidence.append("each of the rules maps x^k to x^(k+1) (symbolic identity in i and k)")
+        info = {"offset": str(sympy.simplify(derived)), "tau": str(an.tau)}
+        if not rules_ok:
+            return refuted(info, evidence, "the scheme does not reproduce linear functions in any "
+                                           "parametrisation of this form")
+        if shift:
+            evidence.append(f"the stated formula is for level k + {shift}: compared with c_(k+{shift})")
+        if _same_in_k(stated["offset"], derived.subs(K, K + shift)):
+            return verified(info, evidence)
+        return refuted(info, evidence, f"x_i^k = {info['offset']} + i/{m}^k")
+
+
+@register
+class ParameterShiftKind(Kind):
+    name = "parameter-shift"
+    summary = "psi = phi(. + c): the shift between the standard and natural parametrisations"
+
+    def parse(self, reader, claim, scheme, paper):
+        return {"shift": reader.exact("shift")}
+
+    def check(self, ctx, stated):
+        an = ctx.analysis()
+        c = an.parameter_shift
+        evidence = [f"x_i^k -> i/{an.m}^k + c with c = -tau/{an.m - 1} = {c} (tau = {an.tau}), "
+                    "so psi(t) = phi(t + c)"]
+        info = {"shift": str(c)}
+        if matches(stated["shift"], c):
+            return verified(info, evidence)
+        return refuted(info, evidence, f"psi = phi(. + {c})")
+
+
+@register
+class AttachedSupportKind(Kind):
+    name = "attached-support"
+    summary = "the parameter values attached to supp(S^k delta), as a formula in k and S"
+    variables = ("k", "S")
+
+    def parse(self, reader, claim, scheme, paper):
+        return {"expression": reader.exact("expression", symbols={"k": K, "S": sympy.Symbol("S")})}
+
+    def check(self, ctx, stated):
+        an = ctx.analysis()
+        m = an.m
+        S = sympy.Symbol("S")
+        ck = closed_level_offset(an)
+        lo, hi = an.mask_support
+        factor = (sympy.Integer(m) ** K - 1) / (m - 1)
+        ends = {"lower": lo * factor, "upper": hi * factor}
+        derived = {e: ck + v / sympy.Integer(m) ** K for e, v in ends.items()}
+        expr = stated["expression"]
+        evidence = [f"the values of S^k delta sit at c_k + i/{m}^k, c_k = {sympy.simplify(ck)}, i in supp(S^k delta)"]
+        info = {e: str(sympy.simplify(v)) for e, v in derived.items()}
+        bad_ends = [e for e in ends if not _same_in_k(expr.subs(S, ends[e]), derived[e])]
+        if not bad_ends:
+            return verified(info, evidence)
+        evidence.append(f"with S = the endpoints of supp(S^k delta) the stated formula gives "
+                        f"[{sympy.simplify(expr.subs(S, ends['lower']))}, "
+                        f"{sympy.simplify(expr.subs(S, ends['upper']))}]")
+        with_mask = all(_same_in_k(expr.subs(S, v), derived[e])
+                        for e, v in (("lower", lo), ("upper", hi)))
+        limits_ok = all(sympy.limit(derived[e], K, sympy.oo) == rat(x)
+                        for e, x in zip(("lower", "upper"), an.shifted_limit_support))
+        if with_mask:
+            evidence.append(f"the formula is right when S stands for supp(a) = [{lo}, {hi}] instead")
+            return discrepancy(info, evidence,
+                               f"c_k + {m}^-k supp(S^k delta) = c_k + (1 - {m}^-k)/{m - 1} supp(a)")
+        if limits_ok:
+            return discrepancy(info, evidence, f"the attached values are [{info['lower']}, {info['upper']}]")
+        return refuted(info, evidence, f"the attached values are [{info['lower']}, {info['upper']}]")
