@@ -1,0 +1,209 @@
+"""Command line: ``subdivision-verify check | analyze | kinds`` (also ``python -m verify``).
+
+Exit status: 0 success; 1 verdicts differ from the baseline (or --strict and a claim is
+not verified); 2 bad input (one line naming file, claim and field); 3 internal error.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from . import __version__
+from .analysis.stationary import Budget
+
+EXIT_OK, EXIT_DIFFERS, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+
+
+def _budget(args) -> Budget:
+    return Budget(max_steps=args.max_steps, max_word_length=args.max_word_length)
+
+
+def _add_budget(p):
+    g = p.add_argument_group("budget (reaching it gives 'inconclusive', never a guess)")
+    g.add_argument("--max-steps", type=int, default=10, metavar="L",
+                   help="largest L tried in ||((1/m) S_n)^L|| < 1 (default 10)")
+    g.add_argument("--max-word-length", type=int, default=6, metavar="N",
+                   help="longest product of transition matrices tried for a certified lower "
+                        "bound on the joint spectral radius (default 6)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="subdivision-verify",
+        description="Re-derive the claims of papers on subdivision schemes from their masks "
+                    "and compare them with what the papers state.",
+        epilog="Exit status: 0 ok, 1 verdicts differ from the baseline (or --strict), "
+               "2 bad input, 3 internal error.")
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    parser.add_argument("--debug", action="store_true", help="show tracebacks")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    check = sub.add_parser("check", help="check the claims of scheme files",
+                           description="Check every claim of the given scheme files "
+                                       "(directories: their *.toml files).")
+    check.add_argument("paths", nargs="*", default=["schemes"], metavar="PATH",
+                       help="scheme files or directories (default: schemes/)")
+    check.add_argument("--json", metavar="FILE", help="write the verdicts as JSON")
+    check.add_argument("--html", metavar="FILE", help="write an HTML summary")
+    check.add_argument("--baseline", metavar="FILE",
+                       help="compare verdicts with this baseline; exit 1 and print the "
+                            "difference when they differ")
+    check.add_argument("--update-baseline", action="store_true",
+                       help="write the current verdicts to --baseline instead of comparing")
+    check.add_argument("--strict", action="store_true",
+                       help="exit 1 when any claim is not verified")
+    check.add_argument("--quiet", action="store_true", help="no per-claim progress lines")
+    check.add_argument("--no-timing", action="store_true",
+                       help="leave 'seconds' out of the JSON (byte-identical reruns)")
+    check.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks")
+    _add_budget(check)
+
+    analyze = sub.add_parser("analyze", help="full analysis of one mask typed on the command line",
+                             description="Analyse a stationary mask: sub-mask sums, smoothing "
+                                         "factors, difference masks and norms, smoothness, "
+                                         "support, reproduction, approximation order.",
+                             epilog='Examples: analyze --arity 2 --lowest -3 --mask '
+                                    '"[-1, 0, 9, 16, 9, 0, -1]/16"   |   analyze --arity 2 '
+                                    '--mask "(1 + z)^4/(8*z^2)"')
+    analyze.add_argument("--arity", type=int, required=True, metavar="M", help="arity m >= 2")
+    analyze.add_argument("--mask", required=True, metavar="EXPR",
+                         help="a coefficient list such as \"[1, 3, 3, 1]/4\" (with --lowest) "
+                              "or a Laurent polynomial in z")
+    analyze.add_argument("--lowest", type=int, metavar="I",
+                         help="index of the first coefficient of a list (default: centred)")
+    analyze.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks")
+    _add_budget(analyze)
+
+    sub.add_parser("kinds", help="list the claim kinds a scheme file may use")
+    return parser
+
+
+def _scheme_files(paths) -> list[Path]:
+    from .core.errors import InputError, Where
+    files = []
+    for p in map(Path, paths):
+        if p.is_dir():
+            found = sorted(p.glob("*.toml"))
+            if not found:
+                raise InputError(Where(str(p)), "directory holds no *.toml scheme files")
+            files.extend(found)
+        elif p.exists():
+            files.append(p)
+        else:
+            raise InputError(Where(str(p)), "no such file or directory")
+    return files
+
+
+def _progress(quiet):
+    if quiet:
+        return None
+
+    def report(n, total, claim, result, seconds):
+        print(f"  [{n:>3}/{total}] {claim.id:<32} {result.verdict.value:<12} ({seconds:.2f} s)",
+              file=sys.stderr, flush=True)
+    return report
+
+
+def _compare_baseline(current: dict[str, str], baseline: dict[str, str]) -> list[str]:
+    lines = []
+    for key in sorted(set(current) | set(baseline)):
+        old, new = baseline.get(key), current.get(key)
+        if old != new:
+            lines.append(f"  {key}: baseline {old or '(absent)'} -> now {new or '(absent)'}")
+    return lines
+
+
+def cmd_check(args) -> int:
+    from .claims.engine import audit
+    from .core.loader import load_paper
+    from .render.html import summary_html
+    from .render.json_out import document, dumps, verdict_map
+
+    budget = _budget(args)
+    files = _scheme_files(args.paths)
+    papers = [load_paper(f) for f in files]          # all input errors before any work
+    from .claims.engine import prepare
+    for p in papers:
+        prepare(p)
+    audits = []
+    for paper in papers:
+        if not args.quiet:
+            print(f"{paper.file}: {len(paper.claims)} claims", file=sys.stderr, flush=True)
+        audits.append(audit(paper, budget, _progress(args.quiet), debug=args.debug))
+    doc = document(audits, budget, timing=not args.no_timing)
+    counts = doc["summary"]["verdicts"]
+    print(f"{doc['summary']['claims']} claims: "
+          + ", ".join(f"{v} {n}" for v, n in counts.items() if n))
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(dumps(doc), encoding="utf-8")
+    if args.html:
+        Path(args.html).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.html).write_text(summary_html(doc), encoding="utf-8")
+    status = EXIT_OK
+    if args.baseline:
+        current = verdict_map(doc)
+        path = Path(args.baseline)
+        if args.update_baseline:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(json.dumps(current, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+            print(f"baseline written: {path} ({len(current)} verdicts)")
+        else:
+            from .core.errors import InputError, Where
+            try:
+                baseline = json.loads(path.read_text(encoding="utf-8"))
+            except FileNotFoundError:
+                raise InputError(Where(str(path)), "baseline file not found "
+                                 "(create it with --update-baseline)") from None
+            except json.JSONDecodeError as err:
+                raise InputError(Where(str(path)), f"malformed JSON: {err}") from None
+            diff = _compare_baseline(current, baseline)
+            if diff:
+                print("verdicts differ from the baseline " + str(path) + ":")
+                print("\n".join(diff))
+                status = EXIT_DIFFERS
+            else:
+                print(f"all {len(current)} verdicts match the baseline {path}")
+    if args.strict and any(c["verdict"] != "verified" for p in doc["papers"] for c in p["claims"]):
+        status = EXIT_DIFFERS
+    return status
+
+
+def cmd_kinds(args) -> int:
+    from .claims.base import KINDS
+    from .claims import kinds  # noqa: F401
+    for name in sorted(KINDS):
+        print(f"{name:<24} {KINDS[name].summary}")
+    return EXIT_OK
+
+
+def cmd_analyze(args) -> int:
+    from .render.analysis_text import analyze_text
+    print(analyze_text(args.arity, args.mask, args.lowest, _budget(args)))
+    return EXIT_OK
+
+
+def main(argv=None) -> int:
+    from .claims.engine import InternalError
+    from .core.errors import InputError
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.command is None:
+        parser.print_help()
+        return EXIT_INPUT
+    if getattr(args, "max_steps", 1) < 1 or getattr(args, "max_word_length", 1) < 1:
+        print("subdivision-verify: --max-steps and --max-word-length must be >= 1", file=sys.stderr)
+        return EXIT_INPUT
+    handlers = {"check": cmd_check, "analyze": cmd_analyze, "kinds": cmd_kinds}
+    try:
+        return handlers[args.command](args)
+    except InputError as err:
+        if args.debug:
+            raise
+        print(f"subdivision-verify: {err}", file=sys.stderr)
+        return EXIT_INPUT
+    except InternalError as err:
+        print(f"subdivision-verify: {err}", file=sys.stderr)
+        return EXIT_INTERNAL

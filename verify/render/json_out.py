@@ -1,0 +1,53 @@
+"""The JSON contract of DESIGN.md: deterministic ordering, exact values as strings."""
+from __future__ import annotations
+
+import json
+from collections import Counter
+from typing import Iterable
+
+from .. import __version__
+from ..analysis.stationary import Budget
+from ..claims.engine import PaperAudit
+from ..claims.verdict import Verdict
+
+
+def claim_record(outcome, timing: bool = True) -> dict:
+    c, r = outcome.claim, outcome.result
+    return {
+        "id": c.id, "kind": c.kind, "scheme": c.scheme,
+        "at": {k: str(v) for k, v in sorted(c.at.items())},
+        "domain": {k: str(v) for k, v in sorted(c.domain.items())},
+        "location": c.location, "quote": c.quote, "stated": c.stated,
+        "derived": r.derived, "verdict": r.verdict.value, "method": r.method.value,
+        "evidence": list(r.evidence), "correction": r.correction,
+        "depends_on": list(c.depends_on), "note": c.note,
+        "seconds": round(outcome.seconds, 4) if timing else None,
+    }
+
+
+def summary(audits: Iterable[PaperAudit]) -> dict:
+    counts = Counter(o.result.verdict.value for a in audits for o in a.outcomes)
+    return {"claims": sum(counts.values()),
+            "verdicts": {v.value: counts.get(v.value, 0) for v in Verdict}}
+
+
+def document(audits: list[PaperAudit], budget: Budget, timing: bool = True) -> dict:
+    papers = []
+    for a in sorted(audits, key=lambda a: a.paper.file):
+        p = a.paper
+        papers.append({"id": p.id, "title": p.title, "authors": list(p.authors), "year": p.year,
+                       "venue": p.venue, "source": p.source, "file": p.file,
+                       "claims": [claim_record(o, timing) for o in a.outcomes]})
+    return {"tool": {"name": "subdivision-verify", "version": __version__,
+                     "budget": {"max_steps": budget.max_steps,
+                                "max_word_length": budget.max_word_length}},
+            "papers": papers, "summary": summary(audits)}
+
+
+def dumps(doc: dict) -> str:
+    return json.dumps(doc, indent=2, ensure_ascii=False, default=str) + "\n"
+
+
+def verdict_map(doc: dict) -> dict[str, str]:
+    """{'paper-id/claim-id': verdict} for the baseline gate."""
+    return {f"{p['id']}/{c['id']}": c["verdict"] for p in doc["papers"] for c in p["claims"]}
