@@ -1,0 +1,153 @@
+"""Verdicts of each claim kind on schemes whose properties are textbook facts."""
+import textwrap
+
+import pytest
+
+from verify.claims.engine import audit
+from verify.core.loader import load_paper
+
+HEADER = """
+[paper]
+id = "t"
+title = "test"
+source = "none.txt"
+
+[schemes.dd4]
+arity = 2
+mask = { lowest = -3, coefficients = "[-1, 0, 9, 16, 9, 0, -1]/16" }
+
+[schemes.chaikin]
+arity = 2
+symbol = "(1 + z)^3/(4*z^2)"
+
+[schemes.fam]
+arity = 2
+[schemes.fam.parameters.w]
+domain = "(0, 1/8)"
+[[schemes.fam.rules]]
+residue = 0
+offsets = [0]
+weights = [1]
+[[schemes.fam.rules]]
+residue = 1
+offsets = [-1, 0, 1, 2]
+weights = ["-w", "1/2 + w", "1/2 + w", "-w"]
+"""
+
+
+def verdict(tmp_path, claim: str):
+    path = tmp_path / "t.toml"
+    path.write_text(HEADER + textwrap.dedent(claim))
+    (outcome,) = audit(load_paper(path)).outcomes
+    return outcome.result
+
+
+def claim(kind, stated, scheme="dd4", extra=""):
+    return f"""
+[[claims]]
+id = "c"
+kind = "{kind}"
+scheme = "{scheme}"
+location = "here"
+quote = "q"
+stated = {stated}
+{extra}
+"""
+
+
+@pytest.mark.parametrize("kind, stated, scheme, expected", [
+    ("mask", '{ lowest = -3, coefficients = "[-1, 0, 9, 16, 9, 0, -1]/16" }', "dd4", "verified"),
+    ("mask", '{ coefficients = "[-1, 0, 9, 16, 9, 0, -1]/16" }', "dd4", "verified"),
+    ("mask", '{ lowest = -3, coefficients = "[-1, 0, 9, 15, 9, 0, -1]/16" }', "dd4", "refuted"),
+    ("mask", '{ lowest = -2, coefficients = "[-1, 0, 9, 16, 9, 0, -1]/16" }', "dd4", "discrepancy"),
+    ("mask", '{ difference = 1, coefficients = "[1, 2, 1]/2" }', "chaikin", "verified"),
+    ("rules", '{ rules = [{ residue = 1, offsets = [-1, 0, 1, 2], weights = ["-1/16", "9/16", "9/16", "-1/16"] }] }', "dd4", "verified"),
+    ("rules", '{ rules = [{ residue = 1, offsets = [-1, 0, 1], weights = ["-1/16", "9/16", "9/16"] }] }', "dd4", "refuted"),
+    ("submask-sums", "{ value = 1 }", "dd4", "verified"),
+    ("submask-sums", '{ values = [1, "1/2"] }', "dd4", "refuted"),
+    ("symbol-values", "{ at_one = 2, at_roots = 0 }", "dd4", "verified"),
+    ("symbol-values", "{ at_one = 1 }", "dd4", "refuted"),
+    ("smoothing-factors", "{ exactly = 4 }", "dd4", "verified"),
+    ("smoothing-factors", "{ at_least = 5 }", "dd4", "refuted"),
+    ("type", '{ type = "interpolating" }', "dd4", "verified"),
+    ("type", '{ type = "interpolating" }', "chaikin", "refuted"),
+    ("norm", '{ difference = 1, value = "1/2", relation = "< 1" }', "chaikin", "verified"),
+    ("norm", '{ difference = 1, value = "3/4", relation = "< 1" }', "chaikin", "discrepancy"),
+    ("norm", '{ difference = 1, value = "1/2", relation = "> 1" }', "chaikin", "refuted"),
+    ("norm", '{ difference = 1, value = { approx = "0.5" } }', "chaikin", "verified"),
+    ("contractivity", "{ difference = 2, contractive = true }", "dd4", "verified"),
+    ("contractivity", "{ difference = 3, contractive = false }", "dd4", "verified"),
+    ("contractivity", "{ difference = 3, contractive = true }", "dd4", "refuted"),
+    ("convergence", "{}", "dd4", "verified"),
+    ("smoothness", "{ class = 1 }", "dd4", "verified"),
+    ("smoothness", "{ class = 2 }", "dd4", "gap"),
+    ("smoothness", "{ class = 0, maximal = true }", "dd4", "discrepancy"),
+    ("not-smooth", "{ class = 2 }", "dd4", "gap"),
+    ("not-smooth", "{ class = 1 }", "dd4", "refuted"),
+    ("reproduction", "{ degree = 3 }", "dd4", "verified"),
+    ("reproduction", '{ degree = 2, relation = "exactly" }', "dd4", "refuted"),
+    ("reproduction", '{ degree = 1, relation = "exactly" }', "chaikin", "verified"),
+    ("generation", '{ degree = 2, relation = "exactly" }', "chaikin", "verified"),
+    ("approximation-order", "{ order = 4 }", "dd4", "verified"),
+    ("approximation-order", "{ order = 3 }", "chaikin", "refuted"),
+    ("support", '{ lower = -3, upper = 3 }', "dd4", "verified"),
+    ("support", '{ lower = "-3/2", upper = "3/2" }', "chaikin", "verified"),
+    ("support", '{ lower = -2, upper = 1 }', "chaikin", "refuted"),
+    ("support", '{ lower = -2, upper = 1, parametrisation = "standard" }', "chaikin", "verified"),
+    ("support-size", "{ size = 6 }", "dd4", "verified"),
+    ("support-size", '{ size = { approx = "6.0" } }', "dd4", "verified"),
+    ("support-size", '{ size = { approx = "6.1" } }', "dd4", "refuted"),
+    ("mask-support", "{ lower = -3, upper = 3 }", "dd4", "verified"),
+    ("level-support", '{ lower = "-3*(2^k - 1)", upper = "3*(2^k - 1)" }', "dd4", "verified"),
+    ("level-support", '{ lower = "-3*2^k", upper = "3*2^k" }', "dd4", "refuted"),
+    ("parametrisation", '{ offset = "(1 - 2^-k)/2" }', "chaikin", "verified"),
+    ("parametrisation", '{ offset = "0" }', "chaikin", "refuted"),
+    ("parameter-shift", '{ shift = "1/2" }', "chaikin", "verified"),
+    ("parameter-shift", '{ shift = "0" }', "dd4", "verified"),
+])
+def test_verdicts(tmp_path, kind, stated, scheme, expected):
+    assert verdict(tmp_path, claim(kind, stated, scheme)).verdict.value == expected
+
+
+def test_refuted_mask_gives_the_correct_value(tmp_path):
+    r = verdict(tmp_path, claim("mask", '{ lowest = -3, coefficients = "[-1, 0, 9, 15, 9, 0, -1]/16" }'))
+    assert "1" in r.correction and "position 3: stated 15/16, derived 1" in " ".join(r.evidence)
+
+
+def test_parametric_family_at_a_point(tmp_path):
+    # w = 1/16 is the Dubuc-Deslauriers scheme
+    r = verdict(tmp_path, claim("reproduction", '{ degree = 3 }', "fam", 'at = { w = "1/16" }'))
+    assert r.verdict.value == "verified"
+    r = verdict(tmp_path, claim("reproduction", '{ degree = 2 }', "fam", 'at = { w = "1/32" }'))
+    assert r.verdict.value == "refuted"
+
+
+def test_range_claim_is_inconclusive(tmp_path):
+    r = verdict(tmp_path, claim("smoothness", "{ class = 1 }", "fam", 'domain = { w = "(0, 1/16)" }'))
+    assert r.verdict.value == "inconclusive" and r.method.value == "none"
+
+
+def test_comparison(tmp_path):
+    stated = '{ support = "smaller", peers = [{ scheme = "dd4" }] }'
+    assert verdict(tmp_path, claim("comparison", stated, "chaikin")).verdict.value == "verified"
+    assert verdict(tmp_path, claim("comparison", stated.replace("smaller", "larger"), "chaikin")).verdict.value == "refuted"
+
+
+def test_lagrange_kinds(tmp_path):
+    basis = '{ nodes = [0, 1], polynomials = { "0" = "1 - x", "1" = "x" } }'
+    assert verdict(tmp_path, claim("lagrange-basis", basis)).verdict.value == "verified"
+    wrong = '{ nodes = [0, 1], polynomials = { "0" = "1 + x" } }'
+    assert verdict(tmp_path, claim("lagrange-basis", wrong)).verdict.value == "refuted"
+    assert verdict(tmp_path, claim("lagrange-reproduction", "{ nodes = [0, 1, 2], degree = 2 }")).verdict.value == "verified"
+    assert verdict(tmp_path, claim("lagrange-reproduction", "{ nodes = [0, 1, 2], degree = 3 }")).verdict.value == "refuted"
+
+
+def test_uncheckable_keeps_its_reason(tmp_path):
+    r = verdict(tmp_path, claim("uncheckable", '{ reason = "a figure" }'))
+    assert r.verdict.value == "uncheckable" and r.evidence == ("a figure",)
+
+
+def test_verified_needs_a_rigorous_method():
+    from verify.claims.verdict import Method, Result, Verdict
+    with pytest.raises(ValueError):
+        Result(Verdict.VERIFIED, Method.NUMERICAL)

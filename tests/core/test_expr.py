@@ -1,0 +1,77 @@
+import pytest
+import sympy
+
+from verify.core.expr import (ExprError, Limits, parse_expr_safe, parse_list_safe,
+                              parse_printed_decimal)
+
+x = sympy.Symbol("x")
+
+
+def test_rationals_are_exact():
+    assert parse_expr_safe("1/1296") == sympy.Rational(1, 1296)
+
+
+def test_caret_is_a_power_with_the_right_precedence():
+    assert parse_expr_safe("-55/1296 + x^2", {"x": x}) == x ** 2 - sympy.Rational(55, 1296)
+
+
+def test_pi_is_symbolic():
+    assert parse_expr_safe("pi/3") == sympy.pi / 3
+
+
+def test_coefficient_list_with_scale():
+    assert parse_list_safe("[-1, 0, 9, 16, 9, 0, -1]/16")[2] == sympy.Rational(9, 16)
+
+
+def test_whitelisted_function():
+    assert parse_expr_safe("sqrt(4)") == 2
+
+
+@pytest.mark.parametrize("text, message", [
+    ("__import__('os').system('true')", "only calls of named functions"),
+    ("__import__('os')", "unknown function"),
+    ("x.__class__", "not allowed"),
+    ("(lambda: 1)()", "only calls of named functions"),
+    ("[i for i in range(3)]", "not allowed"),
+    ("open('f')", "unknown function"),
+    ("y + 1", "unknown name 'y'"),
+    ("0.5", "float literal"),
+    ("'text'", "literal not allowed"),
+    ("1/0", "division by zero"),
+    ("2**100000", "exceeds the limit"),
+    ("1 < 2", "not allowed"),
+    ("", "empty expression"),
+    ("1 +", "syntax error"),
+    ("sin(x=1)", "keyword arguments"),
+    ("[1, 2]", "a list is not allowed"),
+])
+def test_rejected_expressions(text, message):
+    with pytest.raises(ExprError, match=message):
+        parse_expr_safe(text, {"x": x})
+
+
+def test_deep_nesting_is_rejected():
+    with pytest.raises(ExprError, match="nested"):
+        parse_expr_safe("(" * 500 + "1" + ")" * 500)
+
+
+def test_long_input_is_rejected():
+    with pytest.raises(ExprError, match="longer than"):
+        parse_expr_safe("1+" * 20000 + "1", limits=Limits(max_length=1000))
+
+
+def test_huge_integer_literal_is_rejected():
+    with pytest.raises(ExprError, match="digits"):
+        parse_expr_safe("9" * 400)
+
+
+def test_printed_decimal_rounding():
+    d = parse_printed_decimal("5.5")
+    assert d.contains(sympy.Rational(11, 2)) and d.contains(sympy.Rational(548, 100))
+    assert not d.contains(sympy.Rational(556, 100))
+    assert parse_printed_decimal("0.02").radius == sympy.Rational(1, 200)
+
+
+def test_printed_decimal_rejects_words():
+    with pytest.raises(ExprError):
+        parse_printed_decimal("five")
