@@ -294,7 +294,7 @@ class CyclotomicNumber:
         old = flint.ctx.prec
         flint.ctx.prec = prec
         try:
-            zeta = flint.acb.exp_pi_i(flint.arb(2) / self.order)
+            zeta = (flint.acb(2) / self.order).exp_pi_i()
             total = flint.acb(0)
             for i, c in enumerate(self.residue.coeffs()):
                 total += flint.acb(c) * zeta ** i

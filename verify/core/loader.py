@@ -63,7 +63,11 @@ def parse_domain(value, where: Where, symbols=None) -> Domain:
     hi = exact_value(hi_text, where, symbols)
     if not (lo.is_number and hi.is_number and lo.is_real and hi.is_real):
         raise InputError(where, "interval bounds must be real numbers")
-    if bool(lo > hi):
+    try:
+        empty = bool(lo > hi)
+    except TypeError:
+        raise InputError(where, f"cannot decide whether {lo} <= {hi}: give simpler bounds") from None
+    if empty:
         raise InputError(where, f"empty interval: lower bound {lo} exceeds upper bound {hi}")
     return Domain(lo, hi, text[0] == "[", text[-1] == "]")
 
@@ -373,10 +377,15 @@ def _read_claim(n: int, table, file: str, schemes: Mapping[str, Scheme]) -> Clai
                                  + (f" of scheme {scheme.key}" if scheme else " (the claim names no scheme)"))
             if field_name == "at":
                 value = exact_value(raw, fwhere)
-                if not value.is_number:
-                    raise InputError(fwhere, "a parameter value must be a number")
+                if not value.is_number or not value.is_real:
+                    raise InputError(fwhere, f"a parameter value must be a real number, got {value}")
                 pdom = scheme.parameters[pname].domain
-                if pdom is not None and not pdom.contains(value):
+                try:
+                    inside = pdom is None or pdom.contains(value)
+                except TypeError:
+                    raise InputError(fwhere, f"cannot decide whether {value} lies in the parameter's "
+                                     f"domain {pdom}: give a simpler value") from None
+                if not inside:
                     raise InputError(fwhere, f"value {value} lies outside the parameter's domain {pdom}")
                 target[pname] = value
             else:
@@ -437,6 +446,8 @@ def _included(data, path: Path, display: str, stack) -> dict[str, Scheme]:
         target = (path.parent / inc).resolve()
         if target in stack or target == path.resolve():
             raise InputError(Where(display, field="include"), f"circular include of {inc!r}")
+        if not target.exists():
+            raise InputError(Where(display, field="include"), f"included file {inc!r} not found")
         for key, s in load_catalogue(target, inc, stack + (path.resolve(),)).items():
             if key in schemes:
                 raise InputError(Where(display, field="include"), f"scheme {key!r} defined twice")

@@ -64,21 +64,21 @@ class MaskKind(Kind):
         info = {"mask": name, "lowest": derived.low, "highest": derived.high,
                 "coefficients": fmt(derived.coeffs())}
         scoeffs = [sympy.Rational(c) for c in stated["coefficients"]]
+        lowest = stated["lowest"]
         while scoeffs and scoeffs[0] == 0:            # a table may pad with zeros
             scoeffs.pop(0)
-            if stated["lowest"] is not None:
-                stated["lowest"] += 1
+            lowest = None if lowest is None else lowest + 1
         while scoeffs and scoeffs[-1] == 0:
             scoeffs.pop()
         same_sequence = scoeffs == dcoeffs
         evidence = [f"{name}(z) derived from the scheme's definition: lowest index {derived.low}, "
                     f"coefficients {fmt(derived.coeffs())}"]
-        if same_sequence and (stated["lowest"] is None or stated["lowest"] == derived.low):
-            if stated["lowest"] is None:
+        if same_sequence and (lowest is None or lowest == derived.low):
+            if lowest is None:
                 evidence.append("the paper gives no lowest index; the sequences agree")
             return verified(info, evidence)
         if same_sequence:
-            return discrepancy(info, evidence + [f"stated lowest index {stated['lowest']}, derived {derived.low}"],
+            return discrepancy(info, evidence + [f"stated lowest index {lowest}, derived {derived.low}"],
                                f"{name} starts at index {derived.low}")
         if scoeffs == dcoeffs[::-1]:
             evidence.append("the stated list is the mirror image of the derived mask")
