@@ -207,3 +207,9 @@ def main(argv=None) -> int:
     except InternalError as err:
         print(f"subdivision-verify: {err}", file=sys.stderr)
         return EXIT_INTERNAL
+    except Exception as err:          # a bug outside the checkers: say so, exit 3
+        if args.debug:
+            raise
+        print(f"subdivision-verify: internal error: {type(err).__name__}: {err} "
+              "(rerun with --debug for the traceback)", file=sys.stderr)
+        return EXIT_INTERNAL

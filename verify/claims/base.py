@@ -35,7 +35,8 @@ class Kind:
     variables: ClassVar[tuple[str, ...]] = ()  # extra names allowed in stated expressions
     free_parameters_allowed: ClassVar[bool] = False  # the kind itself varies a parameter
 
-    def parse(self, reader: ValueReader, claim: Claim, scheme: Scheme | None) -> Any:
+    def parse(self, reader: ValueReader, claim: Claim, scheme: Scheme | None,
+              paper: Paper) -> Any:
         raise NotImplementedError
 
     def check(self, ctx: "CheckContext", stated: Any) -> Result:

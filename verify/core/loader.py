@@ -27,7 +27,8 @@ RESERVED = {"z"} | set(BUILTIN_CONSTANTS) | set(BUILTIN_FUNCTIONS)
 MAX_FILE_BYTES = 2_000_000
 
 FLOAT_HINT = ("a float where an exact value is needed: write it as a fraction in a string "
-              "(\"1/50\") or, for a printed decimal, as {approx = \"0.02\"}")
+              "(\"1/50\")")
+FLOAT_HINT_APPROX = FLOAT_HINT + " or, for a printed decimal, as {approx = \"0.02\"}"
 
 
 def _type_name(value) -> str:
@@ -56,9 +57,14 @@ def parse_domain(value, where: Where, symbols=None) -> Domain:
     if not isinstance(value, str):
         raise InputError(where, f"expected an interval string such as \"(0, 1/50)\", got {_type_name(value)}")
     text = value.strip()
-    if len(text) < 5 or text[0] not in "([" or text[-1] not in ")]" or text.count(",") != 1:
+    commas, depth = [], 0
+    for i, ch in enumerate(text[1:-1]):
+        depth += (ch == "(") - (ch == ")")
+        if ch == "," and depth == 0:
+            commas.append(i)
+    if len(text) < 5 or text[0] not in "([" or text[-1] not in ")]" or len(commas) != 1:
         raise InputError(where, f"expected an interval such as \"(0, 1/50)\" or \"[0, pi/3)\", got {value!r}")
-    lo_text, hi_text = text[1:-1].split(",")
+    lo_text, hi_text = text[1:1 + commas[0]], text[2 + commas[0]:-1]
     lo = exact_value(lo_text, where, symbols)
     hi = exact_value(hi_text, where, symbols)
     if not (lo.is_number and hi.is_number and lo.is_real and hi.is_real):
@@ -142,6 +148,8 @@ class ValueReader:
         value = self._get(key, required)
         if value is None:
             return default
+        if isinstance(value, float):
+            raise InputError(self.where.at(key), FLOAT_HINT_APPROX)
         if isinstance(value, dict):
             sub = ValueReader(value, self.where.at(key))
             text = sub.string("approx")
@@ -303,6 +311,11 @@ def _read_scheme(key: str, table, file: str) -> Scheme:
     mask = {i: c for i, c in mask.items() if c != 0}
     if not mask:
         raise InputError(where.at(forms[0]), "the mask is empty or all zero")
+    if not params:
+        for i, c in sorted(mask.items()):
+            if not c.is_Rational and not sympy.simplify(c).is_Rational:
+                raise InputError(where.at(forms[0]), f"coefficient a_{i} = {c} is not an exact "
+                                 "rational number (masks without parameters must be rational)")
     note = reader.string("note", required=False, default="")
     citation = reader.string("citation", required=False, default="")
     reader.finish()
@@ -390,11 +403,26 @@ def _read_claim(n: int, table, file: str, schemes: Mapping[str, Scheme]) -> Clai
                 target[pname] = value
             else:
                 target[pname] = parse_domain(raw, fwhere)
+                pdom = scheme.parameters[pname].domain
+                if pdom is not None and not _within(target[pname], pdom):
+                    raise InputError(fwhere, f"the claimed range {target[pname]} is not inside the "
+                                     f"parameter's domain {pdom}")
     depends = reader.string_list("depends_on", required=False) or []
     note = reader.string("note", required=False, default="")
     reader.finish()
     return Claim(cid, kind, scheme_key, location, quote, stated, at, domain, tuple(depends),
                  note, file)
+
+
+def _within(inner: Domain, outer: Domain) -> bool:
+    try:
+        lower_ok = bool(inner.lower > outer.lower) or (
+            bool(inner.lower == outer.lower) and (outer.lower_closed or not inner.lower_closed))
+        upper_ok = bool(inner.upper < outer.upper) or (
+            bool(inner.upper == outer.upper) and (outer.upper_closed or not inner.upper_closed))
+    except TypeError:
+        return False
+    return lower_ok and upper_ok
 
 
 # --------------------------------------------------------------------------- files
@@ -429,6 +457,11 @@ def load_catalogue(path: Path, display: str, _stack=()) -> dict[str, Scheme]:
     unknown = sorted(set(data) - {"catalogue", "schemes", "include"})
     if unknown:
         raise InputError(Where(display, field=unknown[0]), "unknown top-level field in a catalogue file")
+    if "catalogue" in data:
+        meta = ValueReader(data["catalogue"], Where(display, field="catalogue"))
+        meta.string("title", required=False)
+        meta.string("note", required=False)
+        meta.finish()
     schemes = _included(data, path, display, _stack)
     for key, s in _read_schemes(data, display).items():
         if key in schemes:
@@ -472,7 +505,7 @@ def load_paper(path: str | Path) -> Paper:
     authors = meta.string_list("authors", required=False) or []
     year = meta.integer("year", required=False)
     venue = meta.string("venue", required=False, default="")
-    meta.string("note", required=False)
+    note = meta.string("note", required=False, default="")
     meta.finish()
     schemes = _included(data, path, display, ())
     for key, s in _read_schemes(data, display).items():
@@ -495,4 +528,4 @@ def load_paper(path: str | Path) -> Paper:
                 raise InputError(claim.where("depends_on"), f"unknown claim {dep!r}")
             if dep == claim.id:
                 raise InputError(claim.where("depends_on"), "a claim cannot depend on itself")
-    return Paper(pid, title, tuple(authors), year, venue, source, display, schemes, claims)
+    return Paper(pid, title, tuple(authors), year, venue, source, display, schemes, claims, note)

@@ -133,6 +133,7 @@ class Paper:
     file: str
     schemes: dict[str, Scheme]
     claims: list[Claim]
+    note: str = ""
 
 
 def lagrange_function(nodes) -> Callable:

@@ -20,6 +20,10 @@ def _peer_list(reader, claim, paper_schemes):
             if pname not in paper_schemes[key].parameters:
                 bad(claim, f"stated.peers[{n}].at.{pname}", f"unknown parameter of scheme {key}")
             at[pname] = exact_value(value, claim.where(f"stated.peers[{n}].at.{pname}"))
+            pdom = paper_schemes[key].parameters[pname].domain
+            if not at[pname].is_number or (pdom is not None and not pdom.contains(at[pname])):
+                bad(claim, f"stated.peers[{n}].at.{pname}",
+                    f"{at[pname]} is not a number in the parameter's domain {pdom}")
         missing = set(paper_schemes[key].parameters) - set(at)
         if missing:
             bad(claim, f"stated.peers[{n}].at", f"no value for parameter(s) {', '.join(sorted(missing))}")

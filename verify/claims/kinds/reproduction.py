@@ -8,7 +8,7 @@ def _conditions(an) -> list[str]:
     rep = an.reproduction
     lines = [f"tau = a'(1)/{an.m} = {rep.tau}",
              f"generation (Conti-Hormann): a(1) = {an.m} and D^j a vanishes at the nontrivial "
-             f"{an.m}-th roots of unity for j <= {rep.generation}"
+             f"roots of unity of order dividing {an.m} for j <= {rep.generation}"
              + (f", not for j = {rep.generation + 1}" if rep.generation >= 0 else "")]
     rows = [f"D^{j}a(1) = {v} (needed {r}{', ok' if v == r else ''})"
             for j, (v, r) in enumerate(zip(rep.derivative_values_at_one, rep.required_values_at_one))]

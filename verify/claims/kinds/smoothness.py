@@ -239,6 +239,12 @@ class OptimalParameterKind(Kind):
         name = reader.string("parameter")
         if name not in scheme.parameters:
             bad(claim, "stated.parameter", f"scheme {scheme.key} has no parameter {name!r}")
+        others_free = sorted(set(scheme.parameters) - {name} - set(claim.at))
+        if others_free:
+            bad(claim, "at", f"fix the other parameter(s) {', '.join(others_free)} of scheme "
+                             f"{scheme.key} with 'at'")
+        if name in claim.at:
+            bad(claim, "at", f"{name} is the parameter the claim varies; do not fix it in 'at'")
         value = reader.exact("value")
         others = reader.exact_list("compare_with", required=False) or []
         for field, v in [("value", value)] + [(f"compare_with[{i}]", o) for i, o in enumerate(others)]:
@@ -250,11 +256,12 @@ class OptimalParameterKind(Kind):
     def check(self, ctx, stated):
         name = stated["parameter"]
         evidence, info = [], {}
-        best = ctx.analysis(ctx.claim.scheme, {name: stated["value"]}).smoothness.certified_class
+        fixed = dict(ctx.claim.at)       # the family's other parameters, if any
+        best = ctx.analysis(ctx.claim.scheme, {**fixed, name: stated["value"]}).smoothness.certified_class
         info[f"{name}={stated['value']}"] = best
         evidence.append(f"at {name} = {stated['value']}: certified C^{best}")
         for v in stated["others"]:
-            c = ctx.analysis(ctx.claim.scheme, {name: v}).smoothness.certified_class
+            c = ctx.analysis(ctx.claim.scheme, {**fixed, name: v}).smoothness.certified_class
             info[f"{name}={v}"] = c
             evidence.append(f"at {name} = {v}: certified C^{c}")
         evidence.append("optimality over the whole parameter range needs a certified regularity "
