@@ -151,6 +151,9 @@ def _smoothness_result(ctx, k: int, maximal: bool):
     if certified >= k:
         if maximal and certified > k:
             return discrepancy(info, evidence, f"the scheme is C^{certified}, more than the stated C^{k}")
+        if maximal:
+            evidence.append(f"verified: C^{k}; that the scheme is not C^{k + 1} is not part of the "
+                            "verdict (a failing sufficient test does not disprove smoothness)")
         return verified(info, evidence)
     if nxt is not None and nxt.status == "undecided":
         return inconclusive(info, evidence + [BUDGET_HINT])
