@@ -138,10 +138,12 @@ def _canonical_cycles(m: int, length: int):
 
 
 def jsr_lower_bound(mats: list[flint.fmpq_mat], max_length: int = 6,
-                    prec: int = 128) -> JSRLowerBound:
+                    prec: int = 128, stop_above_one: bool = True) -> JSRLowerBound:
     """Best certified lower bound max_w rho(T_w)^(1/|w|) over words of length <= max_length.
 
-    Stops early once a product with rho > 1 is certified.
+    With ``stop_above_one`` the search ends at the first product with rho > 1 (enough to
+    prove non-contractivity); otherwise it looks at every word.  A longer word replaces
+    the best one only when it is larger beyond rounding, so ties keep the shortest word.
     """
     m = len(mats)
     best = None
@@ -151,8 +153,8 @@ def jsr_lower_bound(mats: list[flint.fmpq_mat], max_length: int = 6,
             tried += 1
             rad = spectral_radius(_product(mats, word), prec)
             ball = rad.ball ** (flint.arb(1) / length) if length > 1 else rad.ball
-            if best is None or ball.mid() > best.ball.mid():
+            if best is None or ball.lower() > best.ball.upper():
                 best = JSRLowerBound(word, rad, ball, tried, max_length)
-            if rad.compare_one() == 1:
+            if stop_above_one and rad.compare_one() == 1:
                 return JSRLowerBound(best.word, best.radius, best.ball, tried, max_length)
     return JSRLowerBound(best.word, best.radius, best.ball, tried, max_length)
