@@ -26,6 +26,7 @@ baseline: install
 
 bench: install
 	$(PY) benchmarks/bench_norms.py
+	$(PY) benchmarks/bench_holder.py
 
 clean:
 	rm -rf $(VENV) reports/verdicts.json reports/index.html .pytest_cache

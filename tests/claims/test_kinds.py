@@ -104,6 +104,15 @@ stated = {stated}
     ("parametrisation", '{ offset = "0" }', "chaikin", "refuted"),
     ("parameter-shift", '{ shift = "1/2" }', "chaikin", "verified"),
     ("parameter-shift", '{ shift = "0" }', "dd4", "verified"),
+    ("mask", '{ difference = 1, steps = 1, factor = "1/2", lowest = -1, coefficients = "[1, 2, 1]/4" }', "chaikin", "verified"),
+    ("mask", '{ difference = 1, steps = 1, factor = "1/4", lowest = -1, coefficients = "[1, 2, 1]/4" }', "chaikin", "discrepancy"),
+    ("mask", '{ difference = 1, steps = 2, lowest = -3, coefficients = "[1, 2, 3, 4, 3, 2, 1]/16" }', "chaikin", "verified"),
+    ("mask", '{ difference = 1, steps = 2, lowest = -3, coefficients = "[1, 2, 3, 5, 3, 2, 1]/16" }', "chaikin", "refuted"),
+    ("holder-exponent", "{ value = 2 }", "chaikin", "verified"),
+    ("holder-exponent", '{ value = { approx = "2.0" } }', "dd4", "verified"),
+    ("holder-exponent", '{ value = { approx = "1.9" } }', "dd4", "refuted"),
+    ("holder-norm-formula", "{ difference = 3, offset = 2 }", "chaikin", "verified"),
+    ("holder-norm-formula", "{ difference = 2, offset = 1 }", "chaikin", "refuted"),
 ])
 def test_verdicts(tmp_path, kind, stated, scheme, expected):
     assert verdict(tmp_path, claim(kind, stated, scheme)).verdict.value == expected
@@ -140,6 +149,13 @@ def test_lagrange_kinds(tmp_path):
     assert verdict(tmp_path, claim("lagrange-basis", wrong)).verdict.value == "refuted"
     assert verdict(tmp_path, claim("lagrange-reproduction", "{ nodes = [0, 1, 2], degree = 2 }")).verdict.value == "verified"
     assert verdict(tmp_path, claim("lagrange-reproduction", "{ nodes = [0, 1, 2], degree = 3 }")).verdict.value == "refuted"
+
+
+def test_bspline_basis(tmp_path):
+    cubic = '{ degree = 3, polynomials = { "0" = "(1-w)^3/6", "1" = "(3*w^3 - 6*w^2 + 4)/6" } }'
+    assert verdict(tmp_path, claim("bspline-basis", cubic)).verdict.value == "verified"
+    wrong = '{ degree = 3, polynomials = { "1" = "(3*w^3 - 6*w^2 + 5)/6" } }'
+    assert verdict(tmp_path, claim("bspline-basis", wrong)).verdict.value == "refuted"
 
 
 def test_uncheckable_keeps_its_reason(tmp_path):

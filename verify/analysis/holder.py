@@ -63,7 +63,11 @@ def _eigen_closed_form(t: flint.fmpq_mat, ball: flint.arb) -> sympy.Expr | None:
         poly = sympy.Poly([int(c) for c in reversed(f.coeffs())], x)
         for r in sympy.roots(poly, x):
             value = sympy.Abs(r)
-            if ball.overlaps(flint.arb(str(sympy.N(value, 40)))):
+            if value.is_Rational:
+                candidate = flint.arb(flint.fmpq(int(value.p), int(value.q)))
+            else:      # 60 digits, widened so that the decimal rounding cannot exclude it
+                candidate = flint.arb(str(sympy.N(value, 60))) + flint.arb(0, 1e-50)
+            if ball.overlaps(candidate):
                 return sympy.nsimplify(value) if value.is_Rational else sympy.simplify(value)
     return None
 
@@ -203,10 +207,18 @@ def _is_power(w, u) -> bool:
 def _polytope_bound(mats, word, rho_ball: flint.arb, rho_form, tolerance=1e-13):
     """(r, exact): the best proven JSR <= r from an invariant polytope, or (None, False)."""
     words = _tied_words(mats, word, rho_ball)
-    lam = rho_form ** len(word) if rho_form is not None else None
+    lam = sympy.nsimplify(rho_form ** len(word)) if rho_form is not None else None
     single = all(len(w) == 1 for w in words)
     if lam is not None and lam.is_Rational and single and invariant_polytope(mats, words, lam, lam):
         return lam, True
+    if lam is not None and lam.is_Rational and not single:
+        # JSR(S)^p = JSR(S^p): on the set of products of length p the best word is one matrix
+        p = len(word)
+        all_p = list(_all_words(len(mats), p))
+        mats_p = [_product(mats, w) for w in all_p]
+        starts = [(all_p.index(w),) for w in words if len(w) == p]
+        if invariant_polytope(mats_p, starts, lam, lam):
+            return rho_form, True
     lam_exact = lam if lam is not None and lam.is_Rational and single else None
     r = sympy.Rational(str(_rational(float(rho_ball.upper()) * (1 + tolerance), 10 ** 15)))
     if invariant_polytope(mats, words, r, lam_exact):

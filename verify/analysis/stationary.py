@@ -27,6 +27,7 @@ class Budget:
     max_steps: int = 10          # L in ||((1/m) S_n)^L||
     max_word_length: int = 6     # products of transition matrices for JSR lower bounds
     max_factors: int = 32
+    max_products: int = 20000    # branch and bound for JSR upper bounds
 
 
 @dataclass(frozen=True)
@@ -169,6 +170,14 @@ class StationaryAnalysis:
 
     def level_offset(self, k: int):
         return level_offset(self.a, self.m, k)
+
+    # Hoelder regularity -----------------------------------------------------------
+    @cached_property
+    def holder(self):
+        """Certified enclosure of alpha = (n-1) - log_m rho((1/m) S_n), n = smoothing factors."""
+        from .holder import holder_exponent
+        return holder_exponent(self.a, self.m, self.budget.max_word_length,
+                               max_products=self.budget.max_products)
 
     # reproduction ----------------------------------------------------------------
     @cached_property

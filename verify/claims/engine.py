@@ -36,6 +36,27 @@ class ClaimOutcome:
 class PaperAudit:
     paper: Paper
     outcomes: tuple[ClaimOutcome, ...]
+    facts: tuple[dict, ...] = ()          # derived facts of every scheme the claims touch
+
+
+def scheme_facts(paper: Paper, cache: dict) -> tuple[dict, ...]:
+    """Smoothness and Hoelder regularity of each scheme instance, whether claimed or not."""
+    facts = []
+    for (key, at), an in sorted(cache.items(), key=lambda item: (item[0][0], item[0][1])):
+        record = {"scheme": key, "name": paper.schemes[key].name, "at": dict(at),
+                  "certified_class": an.smoothness.certified_class,
+                  "support_size": str(an.support_size),
+                  "approximation_order": an.approximation_order}
+        if an.factors == 0:
+            record["holder"] = None
+        else:
+            h = an.holder
+            record["holder"] = {"lower": str(h.lower.lower()), "upper": str(h.upper.upper()),
+                                "exact": str(h.exact_form) if h.exact_form is not None else None,
+                                "width": f"{h.width:.3g}",
+                                "method": "exact" if h.exact_form is not None else "certified-interval"}
+        facts.append(record)
+    return tuple(facts)
 
 
 def prepare(paper: Paper) -> list[PreparedClaim]:
@@ -91,4 +112,4 @@ def audit(paper: Paper, budget: Budget | None = None,
         outcomes.append(ClaimOutcome(item.claim, result, seconds))
         if progress is not None:
             progress(n, len(prepared), item.claim, result, seconds)
-    return PaperAudit(paper, tuple(outcomes))
+    return PaperAudit(paper, tuple(outcomes), scheme_facts(paper, cache))

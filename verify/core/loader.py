@@ -16,8 +16,8 @@ import sympy
 from .errors import InputError, Where
 from .expr import (BUILTIN_CONSTANTS, BUILTIN_FUNCTIONS, ExprError, parse_expr_safe,
                    parse_list_safe, parse_printed_decimal)
-from .scheme import (Claim, Domain, Paper, Parameter, Rule, Scheme, expression_function,
-                     lagrange_function)
+from .scheme import (Claim, Domain, Paper, Parameter, Rule, Scheme, bspline_function,
+                     expression_function, lagrange_function)
 
 __all__ = ["load_paper", "exact_value", "parse_domain", "ValueReader", "Z"]
 
@@ -249,8 +249,13 @@ def _read_functions(reader: ValueReader, symbols) -> dict[str, Callable]:
         if not _IDENT.match(name) or name in RESERVED or name in symbols:
             raise InputError(where, f"function name {name!r} is not allowed (reserved, taken or not an identifier)")
         sub = ValueReader(spec, where, symbols, functions)
-        kind = sub.string("kind", choices={"lagrange", "expression"})
-        if kind == "lagrange":
+        kind = sub.string("kind", choices={"lagrange", "expression", "bspline"})
+        if kind == "bspline":
+            degree = sub.integer("degree", minimum=0)
+            if degree > 15:
+                raise InputError(where.at("degree"), "degree above 15 is not supported")
+            functions[name] = bspline_function(degree)
+        elif kind == "lagrange":
             nodes = sub.integer_list("nodes", min_length=2)
             if len(set(nodes)) != len(nodes):
                 raise InputError(where.at("nodes"), "nodes must be distinct")

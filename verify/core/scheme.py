@@ -20,7 +20,7 @@ from .errors import InputError, Where
 from .laurent import Laurent, to_fmpq
 
 __all__ = ["Domain", "Parameter", "Rule", "Scheme", "Claim", "Paper", "lagrange_function",
-           "expression_function"]
+           "expression_function", "bspline_function", "bspline_piece"]
 
 
 @dataclass(frozen=True)
@@ -150,6 +150,36 @@ def lagrange_function(nodes) -> Callable:
         return sympy.expand(value)
 
     return L
+
+
+def bspline_piece(degree: int, j: int, w):
+    """The j-th uniform B-spline basis polynomial of the given degree on [0, 1].
+
+    From the truncated-power form of the cardinal B-spline
+    N(x) = (1/d!) sum_k (-1)^k binom(d+1, k) (x - k)_+^d evaluated at x = w + d - j,
+    so j = 0 gives (1 - w)^d/d! and j = d gives w^d/d!.
+
+    >>> w = sympy.Symbol("w")
+    >>> sympy.factor(bspline_piece(3, 0, w))
+    -(w - 1)**3/6
+    """
+    d = degree
+    if not 0 <= j <= d:
+        raise ValueError(f"basis index must be in 0..{d}, got {j}")
+    x = w + d - j
+    total = sum((-1) ** k * sympy.binomial(d + 1, k) * (x - k) ** d for k in range(d - j + 1))
+    return sympy.expand(total / sympy.factorial(d))
+
+
+def bspline_function(degree: int) -> Callable:
+    """B(j, w): the uniform B-spline basis polynomial j of the given degree at w."""
+
+    def B(j, w):
+        if not (j.is_Integer if hasattr(j, "is_Integer") else isinstance(j, int)):
+            raise ValueError(f"the basis index must be an integer, got {j}")
+        return bspline_piece(degree, int(j), w)
+
+    return B
 
 
 def expression_function(name: str, arguments: list[sympy.Symbol], body: sympy.Expr) -> Callable:

@@ -37,7 +37,8 @@ def document(audits: list[PaperAudit], budget: Budget, timing: bool = True) -> d
         p = a.paper
         papers.append({"id": p.id, "title": p.title, "authors": list(p.authors), "year": p.year,
                        "venue": p.venue, "source": p.source, "file": p.file,
-                       "claims": [claim_record(o, timing) for o in a.outcomes]})
+                       "claims": [claim_record(o, timing) for o in a.outcomes],
+                       "facts": list(a.facts)})
     return {"tool": {"name": "subdivision-verify", "version": __version__,
                      "budget": {"max_steps": budget.max_steps,
                                 "max_word_length": budget.max_word_length}},

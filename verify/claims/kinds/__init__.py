@@ -1,2 +1,3 @@
 """Claim kinds; importing this package registers them all."""
-from . import comparison, informal, lagrange, masks, reproduction, smoothness, support  # noqa: F401
+from . import (comparison, holder, informal, lagrange, masks, reproduction,  # noqa: F401
+               smoothness, support)

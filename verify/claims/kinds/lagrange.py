@@ -53,6 +53,46 @@ class LagrangeBasisKind(Kind):
 
 
 @register
+class BSplineBasisKind(Kind):
+    """'These polynomials in w are the uniform B-spline basis of degree d.'"""
+    name = "bspline-basis"
+    summary = "polynomials in w that are the uniform B-spline basis pieces of a degree"
+    needs_scheme = False
+    variables = ("w",)
+
+    def parse(self, reader, claim, scheme, paper):
+        degree = reader.integer("degree", minimum=0)
+        if degree > 15:
+            bad(claim, "stated.degree", "degree above 15 is not supported")
+        table = reader.table_of("polynomials", required=True)
+        from ...core.loader import exact_value
+        W = sympy.Symbol("w")
+        polys = {}
+        for key, text in table.items():
+            if not key.isdigit() or int(key) > degree:
+                bad(claim, f"stated.polynomials.{key}", f"keys must be basis indices 0..{degree}")
+            polys[int(key)] = exact_value(text, claim.where(f"stated.polynomials.{key}"), {"w": W})
+        return {"degree": degree, "polynomials": polys}
+
+    def check(self, ctx, stated):
+        from ...core.scheme import bspline_piece
+        W = sympy.Symbol("w")
+        d = stated["degree"]
+        evidence, wrong, info = [f"uniform B-spline of degree {d}: B_j(w) = N(w + {d} - j), "
+                                 "N the cardinal B-spline in truncated-power form"], [], {}
+        for j, poly in sorted(stated["polynomials"].items()):
+            derived = bspline_piece(d, j, W)
+            info[str(j)] = str(sympy.factor(derived))
+            same = sympy.expand(poly - derived) == 0
+            evidence.append(f"B_{j}(w) = {sympy.factor(derived)}" + ("" if same else f"; stated {poly}"))
+            if not same:
+                wrong.append(f"B_{j}(w) = {sympy.factor(derived)}")
+        if not wrong:
+            return verified(info, evidence)
+        return refuted(info, evidence, "; ".join(wrong))
+
+
+@register
 class LagrangeReproductionKind(Kind):
     name = "lagrange-reproduction"
     summary = "sum_a p(a) L_a(x) = p(x) for every polynomial of degree <= d"

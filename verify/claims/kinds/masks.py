@@ -41,10 +41,42 @@ def _no_difference(ctx, order) -> Result:
                    f"{_mask_name(order)} does not exist")
 
 
+def _compare_lists(stated_coeffs, stated_lowest, derived: Laurent):
+    """('same' | 'shifted' | 'differs', lines): a stated coefficient list against a mask."""
+    scoeffs = [sympy.Rational(c) for c in stated_coeffs]
+    lowest = stated_lowest
+    while scoeffs and scoeffs[0] == 0:            # a table may pad with zeros
+        scoeffs.pop(0)
+        lowest = None if lowest is None else lowest + 1
+    while scoeffs and scoeffs[-1] == 0:
+        scoeffs.pop()
+    dcoeffs = [rat(c) for c in derived.coeffs()]
+    if scoeffs == dcoeffs:
+        if lowest is None:
+            return "same", ["the paper gives no lowest index; the sequences agree"]
+        if lowest == derived.low:
+            return "same", []
+        return "shifted", [f"stated lowest index {lowest}, derived {derived.low}"]
+    lines = []
+    if scoeffs == dcoeffs[::-1]:
+        lines.append("the stated list is the mirror image of the derived mask")
+    if len(scoeffs) == len(dcoeffs):
+        lines.append("differences: " + "; ".join(
+            f"position {i}: stated {a}, derived {b}" for i, (a, b) in enumerate(zip(scoeffs, dcoeffs)) if a != b))
+    else:
+        lines.append(f"stated {len(scoeffs)} coefficients, derived {len(dcoeffs)}")
+    return "differs", lines
+
+
 @register
 class MaskKind(Kind):
+    """A coefficient list of the mask a, of a_n, or of b^[n,L] = a_n^[L] / m^L.
+
+    ``factor`` records a formula the paper writes beside the list (``b = factor * a_n``);
+    it is checked separately from the list.
+    """
     name = "mask"
-    summary = "a mask (or a divided-difference mask a_n) given as a coefficient list"
+    summary = "a mask, a divided-difference mask a_n, or b^[n,L] = a_n^[L]/m^L, as a coefficient list"
 
     def parse(self, reader, claim, scheme, paper):
         order = _difference_order(reader, claim)
@@ -52,43 +84,50 @@ class MaskKind(Kind):
         scale = reader.exact("scale", required=False, default=sympy.Integer(1))
         coeffs = _rational_list([sympy.expand(c * scale) for c in coeffs], claim, "stated.coefficients")
         lowest = reader.integer("lowest", required=False)
-        return {"order": order, "coefficients": coeffs, "lowest": lowest}
+        steps = reader.integer("steps", required=False, minimum=1)
+        if steps is not None and steps > 8:
+            bad(claim, "stated.steps", "L > 8 is beyond the size limit of a stated coefficient list")
+        factor = reader.exact("factor", required=False)
+        if factor is not None and not factor.is_Rational:
+            bad(claim, "stated.factor", f"expected an exact rational factor, got {factor}")
+        return {"order": order, "coefficients": coeffs, "lowest": lowest, "steps": steps,
+                "factor": factor}
 
     def check(self, ctx, stated):
-        order = stated["order"]
-        derived = _derived_mask(ctx, order)
-        if derived is None:
+        from ...analysis.norms import iterated_symbol
+        order, steps = stated["order"], stated["steps"]
+        base = _derived_mask(ctx, order)
+        if base is None:
             return _no_difference(ctx, order)
+        m = ctx.analysis().m
         name = _mask_name(order)
-        dcoeffs = [rat(c) for c in derived.coeffs()]
-        info = {"mask": name, "lowest": derived.low, "highest": derived.high,
-                "coefficients": fmt(derived.coeffs())}
-        scoeffs = [sympy.Rational(c) for c in stated["coefficients"]]
-        lowest = stated["lowest"]
-        while scoeffs and scoeffs[0] == 0:            # a table may pad with zeros
-            scoeffs.pop(0)
-            lowest = None if lowest is None else lowest + 1
-        while scoeffs and scoeffs[-1] == 0:
-            scoeffs.pop()
-        same_sequence = scoeffs == dcoeffs
-        evidence = [f"{name}(z) derived from the scheme's definition: lowest index {derived.low}, "
-                    f"coefficients {fmt(derived.coeffs())}"]
-        if same_sequence and (lowest is None or lowest == derived.low):
-            if lowest is None:
-                evidence.append("the paper gives no lowest index; the sequences agree")
-            return verified(info, evidence)
-        if same_sequence:
-            return discrepancy(info, evidence + [f"stated lowest index {lowest}, derived {derived.low}"],
-                               f"{name} starts at index {derived.low}")
-        if scoeffs == dcoeffs[::-1]:
-            evidence.append("the stated list is the mirror image of the derived mask")
-        if len(scoeffs) == len(dcoeffs):
-            diffs = [f"position {i}: stated {s}, derived {d}"
-                     for i, (s, d) in enumerate(zip(scoeffs, dcoeffs)) if s != d]
-            evidence.append("differences: " + "; ".join(diffs))
+        if steps is None:
+            target, label, power = base, name, base
         else:
-            evidence.append(f"stated {len(scoeffs)} coefficients, derived {len(dcoeffs)}")
-        return refuted(info, evidence, f"{name} = {fmt(derived.coeffs())} from index {derived.low}")
+            power = iterated_symbol(base, m, steps)
+            target, label = power / m ** steps, f"b^[{order},{steps}] = {name}^[{steps}]/{m}^{steps}"
+        info = {"mask": label, "lowest": target.low, "highest": target.high,
+                "coefficients": fmt(target.coeffs())}
+        evidence = [f"{label} derived from the scheme's definition: lowest index {target.low}, "
+                    f"coefficients {fmt(target.coeffs())}"]
+        status, lines = _compare_lists(stated["coefficients"], stated["lowest"], target)
+        evidence += lines
+        factor_ok = True
+        if stated["factor"] is not None:
+            claimed = power * to_fmpq(stated["factor"])
+            factor_ok = claimed == target
+            evidence.append(f"the stated formula {stated['factor']} * {name}"
+                            + (f"^[{steps}]" if steps else "")
+                            + (" agrees with the definition" if factor_ok else
+                               f" gives {fmt(claimed.coeffs())}, not the displayed coefficients"))
+        if status == "same" and factor_ok:
+            return verified(info, evidence)
+        if status == "same":
+            return discrepancy(info, evidence, f"the displayed coefficients are those of {label}; "
+                                               f"the factor {stated['factor']} is wrong")
+        if status == "shifted":
+            return discrepancy(info, evidence, f"{label} starts at index {target.low}")
+        return refuted(info, evidence, f"{label} = {fmt(target.coeffs())} from index {target.low}")
 
 
 @register

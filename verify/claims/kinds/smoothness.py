@@ -258,16 +258,21 @@ class OptimalParameterKind(Kind):
 
     def check(self, ctx, stated):
         name = stated["parameter"]
-        evidence, info = [], {}
         fixed = dict(ctx.claim.at)       # the family's other parameters, if any
-        best = ctx.analysis(ctx.claim.scheme, {**fixed, name: stated["value"]}).smoothness.certified_class
-        info[f"{name}={stated['value']}"] = best
-        evidence.append(f"at {name} = {stated['value']}: certified C^{best}")
-        for v in stated["others"]:
-            c = ctx.analysis(ctx.claim.scheme, {**fixed, name: v}).smoothness.certified_class
-            info[f"{name}={v}"] = c
-            evidence.append(f"at {name} = {v}: certified C^{c}")
-        evidence.append("optimality over the whole parameter range needs a certified regularity "
-                        "(Hoelder exponent) as a function of the parameter, which this version "
-                        "does not compute; the classes above do not decide it")
+        evidence, info = [], {}
+        for v in [stated["value"]] + list(stated["others"]):
+            an = ctx.analysis(ctx.claim.scheme, {**fixed, name: v})
+            c = an.smoothness.certified_class
+            line = f"at {name} = {v}: certified C^{c}"
+            record = {"certified_class": c}
+            if an.factors:
+                h = an.holder
+                line += (f"; Hoelder exponent (Rioul) in [{h.lower.lower()}, {h.upper.upper()}]"
+                         + (f" = {h.exact_form}" if h.exact_form is not None else ""))
+                record["holder"] = [str(h.lower.lower()), str(h.upper.upper())]
+            info[f"{name}={v}"] = record
+            evidence.append(line)
+        evidence.append("optimality over the whole parameter range needs the regularity certified "
+                        "as a function of the parameter on a covering of the range, which this "
+                        "version does not do; the values above are evidence at sample points")
         return inconclusive(info, evidence)

@@ -49,6 +49,9 @@ class SupportKind(Kind):
         other_ok = matches(stated["lower"], other[0]) and matches(stated["upper"], other[1])
         if other_ok:
             evidence.append("the stated interval is the support in the other parametrisation")
+        elif matches(stated["lower"], lo_a) and matches(stated["upper"], hi_a):
+            evidence.append(f"the stated interval is the support of the mask, supp(a) = [{lo_a}, {hi_a}], "
+                            "not that of the limit function")
         return refuted(info, evidence, f"the support is {fmt_interval(*target)} "
                        f"({stated['parametrisation']} parametrisation)")
 
