@@ -17,7 +17,8 @@ EXIT_OK, EXIT_DIFFERS, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
 
 def _budget(args) -> Budget:
-    return Budget(max_steps=args.max_steps, max_word_length=args.max_word_length)
+    return Budget(max_steps=args.max_steps, max_word_length=args.max_word_length,
+                  max_class=args.max_class)
 
 
 def _add_budget(p):
@@ -27,6 +28,8 @@ def _add_budget(p):
     g.add_argument("--max-word-length", type=int, default=6, metavar="N",
                    help="longest product of transition matrices tried for a certified lower "
                         "bound on the joint spectral radius (default 6)")
+    g.add_argument("--max-class", type=int, default=16, metavar="K",
+                   help="highest C^k the smoothness search tries to certify (default 16)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -193,8 +196,10 @@ def main(argv=None) -> int:
     if args.command is None:
         parser.print_help()
         return EXIT_INPUT
-    if getattr(args, "max_steps", 1) < 1 or getattr(args, "max_word_length", 1) < 1:
-        print("subdivision-verify: --max-steps and --max-word-length must be >= 1", file=sys.stderr)
+    if getattr(args, "max_steps", 1) < 1 or getattr(args, "max_word_length", 1) < 1 \
+            or getattr(args, "max_class", 0) < 0:
+        print("subdivision-verify: --max-steps and --max-word-length must be >= 1, "
+              "--max-class >= 0", file=sys.stderr)
         return EXIT_INPUT
     handlers = {"check": cmd_check, "analyze": cmd_analyze, "kinds": cmd_kinds}
     try:

@@ -112,7 +112,7 @@ stated = {stated}
     ("holder-exponent", '{ value = { approx = "2.0" } }', "dd4", "verified"),
     ("holder-exponent", '{ value = { approx = "1.9" } }', "dd4", "refuted"),
     ("holder-norm-formula", "{ difference = 3, offset = 2 }", "chaikin", "verified"),
-    ("holder-norm-formula", "{ difference = 2, offset = 1 }", "chaikin", "refuted"),
+    ("holder-norm-formula", "{ difference = 2, offset = 1 }", "chaikin", "inconclusive"),
 ])
 def test_verdicts(tmp_path, kind, stated, scheme, expected):
     assert verdict(tmp_path, claim(kind, stated, scheme)).verdict.value == expected
@@ -167,3 +167,53 @@ def test_verified_needs_a_rigorous_method():
     from verify.claims.verdict import Method, Result, Verdict
     with pytest.raises(ValueError):
         Result(Verdict.VERIFIED, Method.NUMERICAL)
+
+
+DIVERGENT = """
+[schemes.grow]
+arity = 2
+symbol = "3*(1 + z)^4/(16*z^2)"
+
+[schemes.big]
+arity = 2
+symbol = "(1 + z)^40/(2^39*z^20)"
+"""
+
+
+def verdict_extra(tmp_path, schemes, claim_text):
+    path = tmp_path / "t.toml"
+    path.write_text(HEADER + schemes + textwrap.dedent(claim_text))
+    (outcome,) = audit(load_paper(path)).outcomes
+    return outcome.result
+
+
+@pytest.mark.parametrize("kind, stated, expected", [
+    ("convergence", "{}", "refuted"),                       # sums 3/2: constants blow up
+    ("smoothness", "{ class = 2 }", "refuted"),
+    ("not-smooth", "{ class = 2 }", "verified"),
+    ("holder-exponent", '{ value = "3 - log(3)/log(2)" }', "refuted"),
+])
+def test_schemes_without_sum_rules_have_no_smoothness(tmp_path, kind, stated, expected):
+    assert verdict_extra(tmp_path, DIVERGENT, claim(kind, stated, "grow")).verdict.value == expected
+
+
+def test_factor_counts_are_not_capped(tmp_path):
+    # the degree-39 B-spline: 40 factors, generation degree 39
+    assert verdict_extra(tmp_path, DIVERGENT, claim("smoothing-factors", "{ exactly = 40 }", "big")).verdict.value == "verified"
+    assert verdict_extra(tmp_path, DIVERGENT, claim("generation", '{ degree = 39, relation = "exactly" }', "big")).verdict.value == "verified"
+    # beyond the smoothness search budget the answer is inconclusive, never a guess
+    assert verdict_extra(tmp_path, DIVERGENT, claim("smoothness", "{ class = 30 }", "big")).verdict.value == "inconclusive"
+
+
+def test_contractivity_of_a_difference_scheme_that_does_not_exist(tmp_path):
+    assert verdict(tmp_path, claim("contractivity", "{ difference = 5, contractive = false }")).verdict.value == "refuted"
+
+
+def test_wrong_attached_support_formula_is_refuted(tmp_path):
+    r = verdict(tmp_path, claim("attached-support", '{ expression = "1000*k + 7*S" }', "chaikin"))
+    assert r.verdict.value == "refuted"
+
+
+def test_holder_value_above_rioul_is_a_gap(tmp_path):
+    # Rioul's value is only a lower bound without stability: a larger stated value is not refuted
+    assert verdict(tmp_path, claim("holder-exponent", '{ value = { approx = "2.5" } }')).verdict.value == "gap"

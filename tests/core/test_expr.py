@@ -75,3 +75,14 @@ def test_printed_decimal_rounding():
 def test_printed_decimal_rejects_words():
     with pytest.raises(ExprError):
         parse_printed_decimal("five")
+
+
+@pytest.mark.parametrize("text", ["((1+x)^1000)^1000", "((2^1000)^1000)^1000", "binomial(2^1000, 3)"])
+def test_nested_and_huge_powers_are_rejected(text):
+    with pytest.raises(ExprError):
+        parse_expr_safe(text, {"x": x})
+
+
+def test_printed_decimal_with_a_huge_exponent_is_rejected():
+    with pytest.raises(ExprError, match="too large an exponent"):
+        parse_printed_decimal("1e999999999")

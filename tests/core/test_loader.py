@@ -511,3 +511,24 @@ def test_optimal_parameter_needs_the_other_parameters_fixed(tmp_path):
                  claims=claim(kind="optimal-parameter", stated='{ parameter = "a", value = "1/2" }'))
     assert_error(error_of(tmp_path, text, stage="prepare"), "x.toml: claim c1: field 'at': ",
                  "fix the other parameter(s) b")
+
+
+@pytest.mark.parametrize("schemes, prefix, fragment", [
+    (scheme(arity="5000"), "x.toml: scheme s: field 'arity': ", "arity above 1000"),
+    (rules_scheme([(0, "[0, 1000000]", '[1, 0]'), (1, "[0]", "[1]")]),
+     "x.toml: scheme s: field 'rules[0].offsets': ", "beyond the limit"),
+    ('\n[schemes.s]\narity = 2\nsymbol = "(1+z)^700*(1+z)^700"\n', "x.toml: scheme s: field 'symbol': ",
+     "at most 1001 are supported"),
+])
+def test_resource_limits_on_schemes(tmp_path, schemes, prefix, fragment):
+    assert_error(error_of(tmp_path, paper(schemes=schemes, claims="")), prefix, fragment)
+
+
+@pytest.mark.parametrize("kind, stated, field", [
+    ("norm", '{ difference = 1, sums = ["sqrt(2)"] }', "stated.sums[0]"),
+    ("support", '{ lower = "pi", upper = 1 }', "stated.lower"),
+    ("norm", '{ difference = 1, steps = 30 }', "stated.steps"),
+])
+def test_values_compared_with_rationals_must_be_rational(tmp_path, kind, stated, field):
+    message = error_of(tmp_path, paper(claims=claim(kind=kind, stated=stated)), stage="prepare")
+    assert message.startswith(f"x.toml: claim c1: field '{field}': "), message

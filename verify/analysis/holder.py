@@ -324,12 +324,29 @@ class HolderExponent:
 
 def holder_exponent(a: Laurent, m: int, max_word_length: int = 6, max_depth: int = 24,
                     max_products: int = 20000, prec: int = 128) -> HolderExponent:
+    from .symbol import submask_sums
+    if any(s != 1 for s in submask_sums(a, m)):
+        raise ValueError("the sub-mask sums are not all 1: the scheme does not converge")
     chain = factor_chain(a, m)
     n = chain.factors
-    if n == 0:
-        raise ValueError("the mask has no smoothing factor: the scheme does not converge")
     b = chain.masks[n] / m
     enc = jsr_enclosure(transition_matrices(b, m), max_word_length, max_depth, max_products, prec=prec)
+    if enc.exact is None:        # rho <= ||S^L||^(1/L) for every L: a second upper bound
+        from dataclasses import replace
+        from .norms import iterated_norm
+        old = flint.ctx.prec
+        flint.ctx.prec = prec
+        try:
+            best = enc.upper
+            for L in range(1, 13):
+                if m ** L > 2 ** 20:
+                    break
+                bound = flint.arb(iterated_norm(b, m, L).value) ** (flint.arb(1) / L)
+                if bound.upper() < best.upper():
+                    best = flint.arb(bound.upper())
+            enc = replace(enc, upper=best)
+        finally:
+            flint.ctx.prec = old
     old = flint.ctx.prec
     flint.ctx.prec = prec
     try:

@@ -74,6 +74,17 @@ class SpectralRadius:
         return None
 
 
+def _max_enclosure(balls: list[flint.arb]) -> flint.arb:
+    """A ball containing max(x_i) for x_i in the given balls: [max lower, max upper]."""
+    if not balls:
+        return flint.arb(0)
+    lo, hi = balls[0].lower(), balls[0].upper()
+    for b in balls[1:]:          # endpoints are exact points, so comparisons are decided
+        lo = b.lower() if b.lower() > lo else lo
+        hi = b.upper() if b.upper() > hi else hi
+    return lo.union(hi)
+
+
 def spectral_radius(t: flint.fmpq_mat, prec: int = 128) -> SpectralRadius:
     """Certified enclosure of the spectral radius of an exact rational matrix."""
     old = flint.ctx.prec
@@ -81,14 +92,15 @@ def spectral_radius(t: flint.fmpq_mat, prec: int = 128) -> SpectralRadius:
     try:
         charpoly = t.charpoly()
         numer = charpoly.numer()
-        roots = [r for r, _ in charpoly.complex_roots()]
-        radius = max((abs(r) for r in roots), default=flint.arb(0))
+        moduli = [abs(r) for r, _ in charpoly.complex_roots()]
+        radius = _max_enclosure(moduli)
         exactly_one = False
-        if radius.contains(1) or radius.overlaps(flint.arb(1)):
+        if radius.overlaps(flint.arb(1)):
             # Unimodular eigenvalues of a rational matrix at the top: decide exactly.
-            unimodular = any(f.is_cyclotomic() for f, _ in numer.factor()[1])
+            factors = numer.factor()[1]
+            unimodular = any(f.is_cyclotomic() for f, _ in factors)
             others = []
-            for f, _ in numer.factor()[1]:
+            for f, _ in factors:
                 if not f.is_cyclotomic():
                     others.extend(abs(r) for r, _ in f.complex_roots())
             if unimodular and all(o < 1 for o in others):
@@ -156,5 +168,5 @@ def jsr_lower_bound(mats: list[flint.fmpq_mat], max_length: int = 6,
             if best is None or ball.lower() > best.ball.upper():
                 best = JSRLowerBound(word, rad, ball, tried, max_length)
             if stop_above_one and rad.compare_one() == 1:
-                return JSRLowerBound(best.word, best.radius, best.ball, tried, max_length)
+                return JSRLowerBound(word, rad, ball, tried, max_length)   # the certificate
     return JSRLowerBound(best.word, best.radius, best.ball, tried, max_length)

@@ -36,14 +36,17 @@ def _derivatives(a: Laurent, count: int) -> list[Laurent]:
     return out
 
 
-def generation_degree(a: Laurent, m: int, limit: int = 32) -> int:
-    """Largest d <= limit such that S generates Pi_d; -1 if a(1) != m or a(w) != 0."""
+def generation_degree(a: Laurent, m: int) -> int:
+    """Largest d such that S generates Pi_d; -1 if a(1) != m or a(w) != 0.
+
+    Bounded by deg(a)/(m-1): each order of vanishing at the roots of unity is a factor.
+    """
     check_arity(m)
     if a.value_at_one() != m:
         return -1
     d = -1
     current = a
-    while d < limit:
+    while not current.is_zero():
         if not all(current.at_root_of_unity(m, k).is_zero() for k in range(1, m)):
             break
         d += 1
@@ -51,9 +54,9 @@ def generation_degree(a: Laurent, m: int, limit: int = 32) -> int:
     return d
 
 
-def reproduction_degree(a: Laurent, m: int, limit: int = 32) -> int:
+def reproduction_degree(a: Laurent, m: int) -> int:
     """Largest d such that S reproduces Pi_d (Conti-Hormann); -1 if not even constants."""
-    gen = generation_degree(a, m, limit)
+    gen = generation_degree(a, m)
     if gen < 0:
         return -1
     t = tau_of(a, m)
@@ -82,9 +85,9 @@ class ReproductionReport:
         return self.reproduction + 1
 
 
-def reproduction_report(a: Laurent, m: int, limit: int = 32) -> ReproductionReport:
-    gen = generation_degree(a, m, limit)
-    rep = reproduction_degree(a, m, limit)
+def reproduction_report(a: Laurent, m: int) -> ReproductionReport:
+    gen = generation_degree(a, m)
+    rep = reproduction_degree(a, m)
     t = tau_of(a, m)
     depth = max(gen, rep) + 2
     derivs = _derivatives(a, depth)

@@ -26,7 +26,8 @@ class Budget:
     """How far the engine searches before it answers 'inconclusive'."""
     max_steps: int = 10          # L in ||((1/m) S_n)^L||
     max_word_length: int = 6     # products of transition matrices for JSR lower bounds
-    max_factors: int = 32
+    max_classes: int = 2 ** 22   # m^L residue classes of an L-step norm
+    max_class: int = 16          # highest C^k the smoothness search certifies
     max_products: int = 20000    # branch and bound for JSR upper bounds
 
 
@@ -55,6 +56,8 @@ class Smoothness:
     """C^k certified by contractivity, and what stops the test at k + 1."""
     certified_class: int                  # -1: convergence not certified
     tests: tuple[OrderTest, ...]          # orders 1 .. certified_class + 2 (as far as run)
+    sum_rules: bool = True                # False: sub-mask sums not all 1, the scheme diverges
+    capped: bool = False                  # the search stopped at the budget's max_class
 
     @property
     def next_test(self) -> OrderTest | None:
@@ -91,7 +94,12 @@ class StationaryAnalysis:
 
     @cached_property
     def chain(self):
-        return factor_chain(self.a, self.m, self.budget.max_factors)
+        return factor_chain(self.a, self.m)
+
+    @cached_property
+    def sum_rules(self) -> bool:
+        """All sub-mask sums equal 1: necessary for convergence (no stability needed)."""
+        return all(s == 1 for s in self.submask_sums)
 
     @property
     def factors(self) -> int:
@@ -121,7 +129,10 @@ class StationaryAnalysis:
                 self._tests[n] = OrderTest(n, False, None, None)
             else:
                 b = self.normalized_difference(n)
-                search = contractivity_search(b, self.m, self.budget.max_steps)
+                steps = self.budget.max_steps
+                while steps > 1 and self.m ** steps > self.budget.max_classes:
+                    steps -= 1
+                search = contractivity_search(b, self.m, steps)
                 bound = None
                 if not search.is_contractive:
                     bound = jsr_lower_bound(transition_matrices(b, self.m),
@@ -134,14 +145,16 @@ class StationaryAnalysis:
         k = -1
         tests = []
         n = 1
-        while True:
+        if not self.sum_rules:                  # no limit function: nothing to certify
+            return Smoothness(-1, (), False)
+        while n <= self.budget.max_class + 1:
             t = self.test(n)
             tests.append(t)
             if t.status != "contractive":
                 break
             k = n - 1
             n += 1
-        return Smoothness(k, tuple(tests))
+        return Smoothness(k, tuple(tests), True, capped=k == self.budget.max_class)
 
     # support and parametrisation ---------------------------------------------------
     @cached_property
@@ -176,6 +189,8 @@ class StationaryAnalysis:
     def holder(self):
         """Certified enclosure of alpha = (n-1) - log_m rho((1/m) S_n), n = smoothing factors."""
         from .holder import holder_exponent
+        if not self.sum_rules:
+            raise ValueError("the sub-mask sums are not all 1: the scheme does not converge")
         return holder_exponent(self.a, self.m, self.budget.max_word_length,
                                max_products=self.budget.max_products)
 

@@ -61,31 +61,17 @@ def symbol_values(a: Laurent, m: int) -> list[CyclotomicNumber]:
     return [a.at_root_of_unity(m, j) for j in range(m)]
 
 
-def smoothing_factor_count(a: Laurent, m: int, limit: int = 64) -> int:
-    """Largest k <= limit with (1 + z + ... + z^(m-1))^k dividing a(z) exactly."""
-    check_arity(m)
-    if a.is_zero():
-        raise ValueError("the zero symbol has no smoothing factors")
-    k = 0
-    current = a
-    while k < limit:
-        q, r = current.divmod_cyclic(m)
-        if not r.is_zero():
-            break
-        current, k = q, k + 1
-    return k
+def smoothing_factor_count(a: Laurent, m: int) -> int:
+    """Largest k with (1 + z + ... + z^(m-1))^k dividing a(z) exactly."""
+    return factor_chain(a, m).factors
 
 
 def difference_mask(a: Laurent, m: int, n: int) -> Laurent:
     """a_n(z) = (m z^(m-1) / (1 + ... + z^(m-1)))^n a(z); raises NotDivisible."""
-    check_arity(m)
-    current = a
-    for step in range(1, n + 1):
-        q, r = current.divmod_cyclic(m)
-        if not r.is_zero():
-            raise NotDivisible(step, r)
-        current = q * Laurent.monomial(m - 1, m)
-    return current
+    chain = factor_chain(a, m)
+    if n > chain.factors:
+        raise NotDivisible(chain.factors + 1, chain.blocked_remainder)
+    return chain.masks[n]
 
 
 def interpolating_residue(a: Laurent, m: int):
@@ -115,12 +101,17 @@ class FactorChain:
         return len(self.masks) - 1
 
 
-def factor_chain(a: Laurent, m: int, limit: int = 64) -> FactorChain:
-    """All divided-difference symbols that exist, plus the remainder that stops the chain."""
+def factor_chain(a: Laurent, m: int) -> FactorChain:
+    """All divided-difference symbols that exist, plus the remainder that stops the chain.
+
+    There are at most deg(a)/(m-1) of them, so no cap is needed.
+    """
     check_arity(m)
+    if a.is_zero():
+        raise ValueError("the zero symbol has no smoothing factors")
     masks = [a]
     remainder = None
-    while len(masks) <= limit:
+    while True:
         q, r = masks[-1].divmod_cyclic(m)
         if not r.is_zero():
             remainder = r

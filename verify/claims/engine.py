@@ -39,22 +39,39 @@ class PaperAudit:
     facts: tuple[dict, ...] = ()          # derived facts of every scheme the claims touch
 
 
+MAX_FACT_MATRIX = 40       # transition matrices larger than this are not analysed for facts
+
+
 def scheme_facts(paper: Paper, cache: dict) -> tuple[dict, ...]:
-    """Smoothness and Hoelder regularity of each scheme instance, whether claimed or not."""
+    """Smoothness and Hoelder regularity of each scheme instance the claims touched.
+
+    A fact that cannot be computed is recorded with the reason, never fatal: facts are
+    not claims, and no verdict depends on them.
+    """
+    from ..analysis.jsr import window_size
     facts = []
     for (key, at), an in sorted(cache.items(), key=lambda item: (item[0][0], item[0][1])):
-        record = {"scheme": key, "name": paper.schemes[key].name, "at": dict(at),
-                  "certified_class": an.smoothness.certified_class,
-                  "support_size": str(an.support_size),
-                  "approximation_order": an.approximation_order}
-        if an.factors == 0:
-            record["holder"] = None
-        else:
-            h = an.holder
-            record["holder"] = {"lower": str(h.lower.lower()), "upper": str(h.upper.upper()),
-                                "exact": str(h.exact_form) if h.exact_form is not None else None,
-                                "width": f"{h.width:.3g}",
-                                "method": "exact" if h.exact_form is not None else "certified-interval"}
+        record = {"scheme": key, "name": paper.schemes[key].name, "at": dict(at)}
+        try:
+            record.update({"certified_class": an.smoothness.certified_class,
+                           "support_size": str(an.support_size),
+                           "approximation_order": an.approximation_order})
+            if not an.sum_rules:
+                record["holder"] = None
+            else:
+                b = an.normalized_difference(an.factors)
+                size, _ = window_size(b.low, b.high, an.m)
+                if size > MAX_FACT_MATRIX:
+                    record["holder"] = {"skipped": f"transition matrices of size {size}"}
+                else:
+                    h = an.holder
+                    record["holder"] = {
+                        "lower": str(h.lower.lower()), "upper": str(h.upper.upper()),
+                        "exact": str(h.exact_form) if h.exact_form is not None else None,
+                        "width": f"{h.width:.3g}",
+                        "method": "exact" if h.exact_form is not None else "certified-interval"}
+        except (ArithmeticError, ValueError) as err:
+            record["error"] = f"{type(err).__name__}: {err}"
         facts.append(record)
     return tuple(facts)
 

@@ -44,9 +44,3 @@ class Result:
             raise ValueError(f"a '{self.verdict.value}' verdict needs an exact or certified "
                              f"method, not {self.method.value}")
 
-
-def combine_method(*methods: Method) -> Method:
-    """The weakest assurance among the steps of a derivation."""
-    order = [Method.NONE, Method.NUMERICAL, Method.CERTIFIED, Method.EXACT]
-    present = [m for m in methods if m is not None]
-    return min(present, key=order.index) if present else Method.NONE

@@ -38,7 +38,8 @@ class Limits:
     max_nodes: int = 5_000
     max_depth: int = 60
     max_int_digits: int = 300
-    max_exponent: int = 4096
+    max_exponent: int = 1024
+    max_size: int = 200_000      # estimated bits / terms of a power before it is built
 
 
 DEFAULT_LIMITS = Limits()
@@ -47,7 +48,7 @@ BUILTIN_FUNCTIONS: dict[str, Callable] = {
     "sin": sympy.sin, "cos": sympy.cos, "tan": sympy.tan, "cot": sympy.cot,
     "sec": sympy.sec, "csc": sympy.csc, "sinh": sympy.sinh, "cosh": sympy.cosh,
     "tanh": sympy.tanh, "sqrt": sympy.sqrt, "exp": sympy.exp, "log": sympy.log,
-    "binomial": sympy.binomial, "abs": sympy.Abs,
+    "binomial": lambda n, k: _safe_binomial(n, k), "abs": sympy.Abs,
 }
 BUILTIN_CONSTANTS = {"pi": sympy.pi, "E": sympy.E}
 
@@ -85,6 +86,8 @@ def parse_printed_decimal(text: str) -> PrintedDecimal:
     if not dec.is_finite():
         raise ExprError(f"not a finite decimal number: {text!r}")
     sign, digits, exponent = dec.as_tuple()
+    if len(digits) > 60 or abs(exponent) > 60:
+        raise ExprError(f"printed decimal with too many digits or too large an exponent: {text!r}")
     value = sympy.Rational(str(dec))
     radius = sympy.Rational(1, 2) * sympy.Rational(10) ** exponent
     return PrintedDecimal(stripped, value, radius)
@@ -161,6 +164,11 @@ class _Translator:
         raise ExprError(f"operator not allowed: {type(op).__name__}")
 
     def _power(self, base, exponent):
+        if exponent.is_Integer and abs(exponent) > 1:
+            size = _size(base) * abs(int(exponent))
+            if size > self.limits.max_size:
+                raise ExprError(f"power too large (about {size} bits or terms; the limit is "
+                                f"{self.limits.max_size})")
         if exponent.is_number:
             if not exponent.is_real:
                 raise ExprError("complex exponents are not allowed")
@@ -215,6 +223,26 @@ class _Translator:
             raise
         except (TypeError, ValueError) as err:
             raise ExprError(f"bad call of '{name}': {err}") from None
+
+
+def _size(expr) -> int:
+    """A cheap upper estimate of the bits (numbers) or terms (polynomials) of an expression."""
+    if expr.is_Integer:
+        return max(int(expr).bit_length(), 1)
+    if expr.is_Rational:
+        return int(expr.p).bit_length() + int(expr.q).bit_length()
+    if expr.is_Pow and expr.exp.is_Integer:
+        return _size(expr.base) * max(abs(int(expr.exp)), 1)
+    if expr.args:
+        return sum(_size(a) for a in expr.args) + 1
+    return 1
+
+
+def _safe_binomial(n, k):
+    for v in (n, k):
+        if v.is_Integer and abs(v) > 10_000:
+            raise ExprError("binomial arguments above 10000 are not allowed")
+    return sympy.binomial(n, k)
 
 
 def _map(value, fn):

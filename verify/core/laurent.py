@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 from math import gcd
-from typing import Iterable, Sequence
+from typing import Iterable
 
 import flint
 
@@ -239,10 +239,6 @@ class Laurent:
                 residues[((self.low + i) * e) % d] += c
         return CyclotomicNumber(d, flint.fmpq_poly(residues) % phi)
 
-    def submask(self, m: int, r: int) -> list[flint.fmpq]:
-        """Coefficients a_{r + m j} in increasing j (the r-th sub-mask)."""
-        return [c for i, c in self.terms().items() if (i - r) % m == 0]
-
     def integer_form(self):
         """(numerator fmpz_poly, denominator fmpz) with self = z^low * num / den."""
         return self.poly.numer(), self.poly.denom()
@@ -319,6 +315,3 @@ class CyclotomicNumber:
                 terms.append(f"({c})" + ("" if i == 0 else f"*zeta{self.order}^{i}"))
         return " + ".join(terms)
 
-
-def sequence_str(coeffs: Sequence) -> str:
-    return "[" + ", ".join(str(c) for c in coeffs) + "]"

@@ -25,6 +25,9 @@ Z = sympy.Symbol("z")
 _IDENT = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 RESERVED = {"z"} | set(BUILTIN_CONSTANTS) | set(BUILTIN_FUNCTIONS)
 MAX_FILE_BYTES = 2_000_000
+MAX_ARITY = 1000
+MAX_INDEX = 100_000          # |mask index|, |rule offset|, |power of z|: keeps masks small
+MAX_SPAN = 1000              # last - first index of a mask
 
 FLOAT_HINT = ("a float where an exact value is needed: write it as a fraction in a string "
               "(\"1/50\")")
@@ -50,6 +53,11 @@ def exact_value(value, where: Where, symbols=None, functions=None) -> sympy.Expr
         except ExprError as err:
             raise InputError(where, str(err)) from None
     raise InputError(where, f"expected a number or an expression string, got {_type_name(value)}")
+
+
+def _require_rational(value, where: Where):
+    if not getattr(value, "is_Rational", False):
+        raise InputError(where, f"expected an exact rational number, got {value}")
 
 
 def parse_domain(value, where: Where, symbols=None) -> Domain:
@@ -136,15 +144,22 @@ class ValueReader:
             raise InputError(self.where.at(key), f"expected true or false, got {_type_name(value)}")
         return value
 
-    def exact(self, key, required=True, default=None, symbols=None) -> sympy.Expr | None:
+    def exact(self, key, required=True, default=None, symbols=None,
+              rational=False) -> sympy.Expr | None:
         value = self._get(key, required)
         if value is None:
             return default
-        return exact_value(value, self.where.at(key), {**self.symbols, **(symbols or {})},
-                           self.functions)
+        result = exact_value(value, self.where.at(key), {**self.symbols, **(symbols or {})},
+                             self.functions)
+        if rational:
+            _require_rational(result, self.where.at(key))
+        return result
 
-    def number(self, key, required=True, default=None):
-        """An exact value, or a printed decimal written as {approx = "5.75"}."""
+    def number(self, key, required=True, default=None, rational=False):
+        """An exact value, or a printed decimal written as {approx = "5.75"}.
+
+        ``rational``: the quantity it is compared with is rational, so the value must be.
+        """
         value = self._get(key, required)
         if value is None:
             return default
@@ -158,9 +173,15 @@ class ValueReader:
                 return parse_printed_decimal(text)
             except ExprError as err:
                 raise InputError(self.where.at(key).at("approx"), str(err)) from None
-        return exact_value(value, self.where.at(key), self.symbols, self.functions)
+        result = exact_value(value, self.where.at(key), self.symbols, self.functions)
+        if rational:
+            _require_rational(result, self.where.at(key))
+        elif not (result.is_number and result.is_real):
+            raise InputError(self.where.at(key), f"expected a real number, got {result}")
+        return result
 
-    def exact_list(self, key, required=True, symbols=None, min_length=0) -> list | None:
+    def exact_list(self, key, required=True, symbols=None, min_length=0,
+                   rational=False) -> list | None:
         """An array of exact values, or one string list expression such as "[1, 2, 1]/4"."""
         value = self._get(key, required)
         if value is None:
@@ -179,6 +200,9 @@ class ValueReader:
             raise InputError(where, f"expected an array or a list expression, got {_type_name(value)}")
         if len(items) < min_length:
             raise InputError(where, f"expected at least {min_length} value(s), got {len(items)}")
+        if rational:
+            for i, item in enumerate(items):
+                _require_rational(item, where.at(f"[{i}]"))
         return items
 
     def integer_list(self, key, required=True, min_length=0) -> list[int] | None:
@@ -279,6 +303,8 @@ def laurent_terms(expr: sympy.Expr, where: Where) -> dict[int, sympy.Expr]:
         coeff, power = term.as_coeff_exponent(Z)
         if coeff.has(Z) or not power.is_Integer:
             raise InputError(where, f"not a Laurent polynomial in z (term {term})")
+        if abs(power) > MAX_INDEX:
+            raise InputError(where, f"power z^{power} beyond the limit {MAX_INDEX}")
         terms[int(power)] = terms.get(int(power), sympy.Integer(0)) + coeff
     return {i: c for i, c in terms.items() if c != 0}
 
@@ -292,6 +318,8 @@ def _read_scheme(key: str, table, file: str) -> Scheme:
     arity = reader.integer("arity")
     if arity < 2:
         raise InputError(where.at("arity"), f"arity must be >= 2, got {arity}")
+    if arity > MAX_ARITY:
+        raise InputError(where.at("arity"), f"arity above {MAX_ARITY} is not supported")
     params = _read_parameters(reader)
     symbols = {p.name: p.symbol for p in params.values()}
     functions = _read_functions(reader, symbols)
@@ -304,6 +332,8 @@ def _read_scheme(key: str, table, file: str) -> Scheme:
     if forms[0] == "mask":
         sub = reader.sub("mask")
         lowest = sub.integer("lowest")
+        if abs(lowest) > MAX_INDEX:
+            raise InputError(sub.where.at("lowest"), f"beyond the limit {MAX_INDEX}")
         coeffs = sub.exact_list("coefficients", min_length=1)
         scale = sub.exact("scale", required=False, default=sympy.Integer(1))
         sub.finish()
@@ -316,6 +346,9 @@ def _read_scheme(key: str, table, file: str) -> Scheme:
     mask = {i: c for i, c in mask.items() if c != 0}
     if not mask:
         raise InputError(where.at(forms[0]), "the mask is empty or all zero")
+    if max(mask) - min(mask) > MAX_SPAN:
+        raise InputError(where.at(forms[0]), f"the mask spans {max(mask) - min(mask) + 1} indices; "
+                         f"at most {MAX_SPAN + 1} are supported")
     if not params:
         for i, c in sorted(mask.items()):
             if not c.is_Rational and not sympy.simplify(c).is_Rational:
@@ -342,6 +375,8 @@ def _read_rules(reader: ValueReader, arity: int):
             raise InputError(sub.where.at("residue"), f"residue {residue} is given twice")
         seen.add(residue)
         offsets = sub.integer_list("offsets", min_length=1)
+        if any(abs(t) > MAX_INDEX // arity for t in offsets):
+            raise InputError(sub.where.at("offsets"), f"an offset beyond the limit {MAX_INDEX // arity}")
         weights = sub.exact_list("weights", min_length=1)
         if len(offsets) != len(weights):
             raise InputError(sub.where.at("weights"),

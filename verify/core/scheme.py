@@ -16,7 +16,7 @@ from typing import Callable, Mapping
 
 import sympy
 
-from .errors import InputError, Where
+from .errors import Where
 from .laurent import Laurent, to_fmpq
 
 __all__ = ["Domain", "Parameter", "Rule", "Scheme", "Claim", "Paper", "lagrange_function",
@@ -35,9 +35,6 @@ class Domain:
         above = value >= self.lower if self.lower_closed else value > self.lower
         below = value <= self.upper if self.upper_closed else value < self.upper
         return bool(above) and bool(below)
-
-    def is_point(self) -> bool:
-        return self.lower == self.upper
 
     def __str__(self):
         return (("[" if self.lower_closed else "(") + f"{self.lower}, {self.upper}"
@@ -192,10 +189,3 @@ def expression_function(name: str, arguments: list[sympy.Symbol], body: sympy.Ex
 
     return f
 
-
-def where_scheme(file: str, key: str, field: str | None = None) -> Where:
-    return Where(file, scheme=key, field=field)
-
-
-def fail(where: Where, message: str):
-    raise InputError(where, message)

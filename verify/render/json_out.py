@@ -41,7 +41,8 @@ def document(audits: list[PaperAudit], budget: Budget, timing: bool = True) -> d
                        "facts": list(a.facts)})
     return {"tool": {"name": "subdivision-verify", "version": __version__,
                      "budget": {"max_steps": budget.max_steps,
-                                "max_word_length": budget.max_word_length}},
+                                "max_word_length": budget.max_word_length,
+                                "max_class": budget.max_class}},
             "papers": papers, "summary": summary(audits)}
 
 

@@ -21,9 +21,9 @@ def _peer_list(reader, claim, paper_schemes):
                 bad(claim, f"stated.peers[{n}].at.{pname}", f"unknown parameter of scheme {key}")
             at[pname] = exact_value(value, claim.where(f"stated.peers[{n}].at.{pname}"))
             pdom = paper_schemes[key].parameters[pname].domain
-            if not at[pname].is_number or (pdom is not None and not pdom.contains(at[pname])):
+            if not at[pname].is_Rational or (pdom is not None and not pdom.contains(at[pname])):
                 bad(claim, f"stated.peers[{n}].at.{pname}",
-                    f"{at[pname]} is not a number in the parameter's domain {pdom}")
+                    f"{at[pname]} is not a rational number in the parameter's domain {pdom}")
         missing = set(paper_schemes[key].parameters) - set(at)
         if missing:
             bad(claim, f"stated.peers[{n}].at", f"no value for parameter(s) {', '.join(sorted(missing))}")
@@ -36,11 +36,9 @@ def _peer_list(reader, claim, paper_schemes):
 class ComparisonKind(Kind):
     """'Smaller support' and/or 'higher smoothness' than each peer.
 
-    Support sizes are compared exactly.  Smoothness is compared through certified C^k
-    classes: 'higher' is confirmed when the scheme is certified C^k and the difference
-    test certainly fails for the peer at C^k; it is contradicted when the peer is
-    certified at least as smooth as the scheme's certified class and the scheme's own
-    next class certainly fails the test.
+    Support sizes are compared exactly and can refute the claim.  Certified C^k classes
+    are lower bounds only, so the smoothness part is reported as evidence and leaves a
+    claim whose support part holds inconclusive.
     """
     name = "comparison"
     summary = "smaller support / higher smoothness than each of a list of peer schemes"
@@ -98,8 +96,8 @@ class SupportComparisonKind(Kind):
         if len(peers) != 1:
             bad(claim, "stated.peers", "give exactly one peer")
         relation = reader.string("relation", choices={"smaller", "larger"})
-        lo = reader.number("peer_lower", required=False)
-        hi = reader.number("peer_upper", required=False)
+        lo = reader.number("peer_lower", required=False, rational=True)
+        hi = reader.number("peer_upper", required=False, rational=True)
         return {"peer": peers[0], "relation": relation, "peer_support": (lo, hi)}
 
     def check(self, ctx, stated):

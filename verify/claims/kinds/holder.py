@@ -4,7 +4,7 @@ from __future__ import annotations
 import flint
 import sympy
 
-from ..base import Kind, bad, discrepancy, fmt, inconclusive, rat, refuted, register, verified
+from ..base import Kind, bad, discrepancy, fmt, gap, inconclusive, rat, refuted, register, verified
 from ..verdict import Method
 from ...core.expr import PrintedDecimal
 
@@ -57,6 +57,10 @@ class HolderExponentKind(Kind):
 
     def check(self, ctx, stated):
         an = ctx.analysis()
+        if not an.sum_rules:
+            from .smoothness import sum_rule_failure
+            info, lines = sum_rule_failure(an)
+            return refuted(info, lines, "the scheme does not converge: it has no Hoelder exponent")
         info, lines = holder_lines(an)
         h = an.holder
         lo_s, hi_s = _interval(stated["value"])
@@ -70,11 +74,16 @@ class HolderExponentKind(Kind):
                       lo_s <= h.exact_form.evalf(50) <= hi_s):
             return verified(info, lines + [f"the enclosure lies within the stated {fmt(stated['value'])}"
                                            f" = [{lo_s}, {hi_s}]"], method)
-        if h.upper < lo_s_b or h.lower > hi_s_b:
-            return refuted(info, lines + [f"the enclosure does not meet the stated value's range "
-                                          f"[{lo_s}, {hi_s}]"],
-                           f"the Hoelder exponent (Rioul) is in [{h.lower.lower()}, {h.upper.upper()}]"
-                           + (f", exactly {h.exact_form}" if h.exact_form is not None else ""), method)
+        correct = (f"the Hoelder exponent (Rioul) is in [{h.lower.lower()}, {h.upper.upper()}]"
+                   + (f", exactly {h.exact_form}" if h.exact_form is not None else ""))
+        if h.lower > hi_s_b:
+            # Rioul's value is a lower bound of the true exponent in every case
+            return refuted(info, lines + [f"the stated range [{lo_s}, {hi_s}] lies below a certified "
+                                          "lower bound of the exponent"], correct, method)
+        if h.upper < lo_s_b:
+            return gap(info, lines + [f"the stated range [{lo_s}, {hi_s}] lies above Rioul's exponent; "
+                                      "a larger exponent is possible only if the basic limit function "
+                                      "has unstable shifts, which the paper does not argue"], correct, method)
         return inconclusive(info, lines + ["the enclosure straddles the end of the stated range: raise "
                                            "--max-word-length or the product budget"])
 
@@ -107,14 +116,18 @@ class HolderNormFormulaKind(Kind):
         h = an.holder
         enc = h.jsr
         norm1 = rat(norms[0])
+        if n != h.order or sympy.simplify(stated["offset"] - (n - 1)) != 0:
+            return inconclusive(info, lines + [f"the formula uses S_{n} with offset {stated['offset']}; "
+                                               f"Rioul's exponent uses the last difference scheme S_{h.order} "
+                                               f"with offset {h.order - 1}, so the two are not compared"])
         rho_is_norm = enc.exact is not None and sympy.simplify(enc.exact - norm1) == 0
-        consistent = n == h.order and sympy.simplify(stated["offset"] - (n - 1)) == 0
-        if rho_is_norm and consistent:
+        if rho_is_norm:
             return verified(info, lines + [f"rho = ||(1/{m}) S_{n}||_inf = {norm1} exactly, so v^k = v^1 "
                                            "for every k"], Method.EXACT)
-        if not consistent:
-            return refuted(info, lines, f"with n = {h.order} smoothing factors the formula is "
-                                        f"R_H = {h.order - 1} + v^k for the difference scheme S_{h.order}")
-        return discrepancy(info, lines + ["v^k changes with k: the formula holds only in the limit, "
-                                          "and each v^k is a lower bound"],
-                           f"R_H = {n - 1} + lim_k v^k = {n - 1} - log_{m} rho", Method.CERTIFIED)
+        changing = [k for k, v in enumerate(vs[1:], start=2) if not v.overlaps(vs[0])]
+        if changing:
+            return discrepancy(info, lines + [f"v^{changing[0]} differs from v^1 (certified): the formula "
+                                              "holds only in the limit, and each v^k is a lower bound"],
+                               f"R_H = {n - 1} + lim_k v^k = {n - 1} - log_{m} rho", Method.CERTIFIED)
+        return inconclusive(info, lines + [f"v^1 .. v^{len(vs)} cannot be told apart and rho = ||(1/{m}) S_{n}|| "
+                                           "is not proven: raise check_steps or the JSR budget"])

@@ -100,6 +100,8 @@ class LagrangeReproductionKind(Kind):
 
     def parse(self, reader, claim, scheme, paper):
         nodes = reader.integer_list("nodes", min_length=1)
+        if len(set(nodes)) != len(nodes):
+            bad(claim, "stated.nodes", "nodes must be distinct")
         return {"nodes": nodes, "degree": reader.integer("degree", minimum=0)}
 
     def check(self, ctx, stated):
@@ -143,7 +145,7 @@ class LagrangeSystemKind(Kind):
         ns = reader.integer_list("n", min_length=1)
         if any(n < 0 or n > 6 for n in ns):
             bad(claim, "stated.n", "n must be in 0..6")
-        points = reader.exact_list("points", min_length=1)
+        points = reader.exact_list("points", min_length=1, rational=True)
         if len(points) != scheme.arity:
             bad(claim, "stated.points", f"expected {scheme.arity} evaluation points, one per rule")
         sign = reader.integer("index_sign", required=False, default=1)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import sympy
 
 from ...core.laurent import Laurent, to_fmpq
+from ...core.loader import ValueReader
 from ..base import (Kind, bad, discrepancy, fmt, matches, rat, refuted, register, verified)
 from ..verdict import Method, Result, Verdict
 
@@ -141,7 +142,6 @@ class RulesKind(Kind):
             bad(claim, "stated.rules", "expected a non-empty array of rule tables")
         rules = []
         for n, spec in enumerate(raw):
-            from ...core.loader import ValueReader
             sub = ValueReader(spec, reader.where.at(f"rules[{n}]"))
             residue = sub.integer("residue", minimum=0)
             if residue >= scheme.arity:
@@ -187,8 +187,8 @@ class SubmaskSumsKind(Kind):
 
     def parse(self, reader, claim, scheme, paper):
         order = _difference_order(reader, claim)
-        value = reader.exact("value", required=False)
-        values = reader.exact_list("values", required=False)
+        value = reader.exact("value", required=False, rational=True)
+        values = reader.exact_list("values", required=False, rational=True)
         if (value is None) == (values is None):
             bad(claim, "stated", "give either 'value' (all sums equal) or 'values' (one per residue)")
         if values is not None and len(values) != scheme.arity:
@@ -217,8 +217,8 @@ class SymbolValuesKind(Kind):
 
     def parse(self, reader, claim, scheme, paper):
         order = _difference_order(reader, claim)
-        at_one = reader.exact("at_one", required=False)
-        at_roots = reader.exact("at_roots", required=False)
+        at_one = reader.exact("at_one", required=False, rational=True)
+        at_roots = reader.exact("at_roots", required=False, rational=True)
         if at_one is None and at_roots is None:
             bad(claim, "stated", "give 'at_one' and/or 'at_roots'")
         return {"order": order, "at_one": at_one, "at_roots": at_roots}

@@ -57,10 +57,11 @@ class NormKind(Kind):
     def parse(self, reader, claim, scheme, paper):
         order = reader.integer("difference", required=False, default=0, minimum=0)
         steps = reader.integer("steps", required=False, default=1, minimum=1)
-        if steps > 16:
-            bad(claim, "stated.steps", "L > 16 is beyond the exact norm's size limit")
-        value = reader.number("value", required=False)
-        sums = reader.exact_list("sums", required=False)
+        if scheme.arity ** steps > 2 ** 22:
+            bad(claim, "stated.steps", f"{scheme.arity}^{steps} residue classes are beyond the "
+                                       "exact norm's size limit (2^22)")
+        value = reader.number("value", required=False, rational=True)
+        sums = reader.exact_list("sums", required=False, rational=True)
         relation = reader.string("relation", required=False, choices=set(RELATIONS))
         if value is None and sums is None and relation is None:
             bad(claim, "stated", "give at least one of 'value', 'sums' and 'relation'")
@@ -122,21 +123,32 @@ class ContractivityKind(Kind):
             info["contractive_at_L"] = t.contractivity.contractive_at
         if t.lower_bound is not None:
             info["jsr_lower_bound"] = str(t.lower_bound.ball)
-        method = Method.CERTIFIED if t.status == "not-contractive" and not t.lower_bound.radius.exactly_one \
-            else Method.EXACT
+        method = Method.CERTIFIED if t.status == "not-contractive" else Method.EXACT
         if t.status == "undecided":
             return inconclusive(info, evidence + [BUDGET_HINT])
-        holds = t.status == "contractive"
         if t.status == "no-difference-scheme":
-            holds = False
+            return refuted(info, evidence, f"S_{stated['order']} does not exist: only {an.factors} "
+                                           "smoothing factor(s)")
+        holds = t.status == "contractive"
         if holds == stated["contractive"]:
             return verified(info, evidence, method)
         return refuted(info, evidence, f"(1/{an.m}) S_{stated['order']} is "
                        + ("contractive" if holds else "not contractive"), method)
 
 
+def sum_rule_failure(an) -> tuple[dict, list[str]]:
+    sums = ", ".join(str(v) for v in an.submask_sums)
+    return ({"submask_sums": [str(v) for v in an.submask_sums]},
+            [f"the sub-mask sums are {sums}, not all 1: constant data are not kept, so the "
+             "scheme has no (nonzero) continuous limit; this necessary condition needs no "
+             "stability assumption"])
+
+
 def _smoothness_result(ctx, k: int, maximal: bool):
     an = ctx.analysis()
+    if not an.sum_rules:
+        info, lines = sum_rule_failure(an)
+        return refuted(info, lines, "the scheme does not converge")
     sm = an.smoothness
     evidence = []
     for t in sm.tests:
@@ -152,9 +164,17 @@ def _smoothness_result(ctx, k: int, maximal: bool):
         if maximal and certified > k:
             return discrepancy(info, evidence, f"the scheme is C^{certified}, more than the stated C^{k}")
         if maximal:
-            evidence.append(f"verified: C^{k}; that the scheme is not C^{k + 1} is not part of the "
-                            "verdict (a failing sufficient test does not disprove smoothness)")
+            h = an.holder
+            evidence.append(f"Hoelder exponent by Rioul's formula in [{h.lower.lower()}, {h.upper.upper()}]")
+            if h.upper < k + 1:
+                evidence.append(f"the class C^{k} is maximal by Rioul's exponent (< {k + 1}), which is the "
+                                "exponent of the scheme when its basic limit function has stable shifts")
+                return verified(info, evidence, Method.CERTIFIED)
+            return inconclusive(info, evidence + [f"C^{k} is certified; whether the scheme is C^{k + 1} is "
+                                                  f"not decided (Rioul's exponent reaches {k + 1})"])
         return verified(info, evidence)
+    if sm.capped:
+        return inconclusive(info, evidence + [f"the search stops at C^{certified}: raise --max-class"])
     if nxt is not None and nxt.status == "undecided":
         return inconclusive(info, evidence + [BUDGET_HINT])
     reason = nxt.status if nxt is not None else "no-difference-scheme"
@@ -205,6 +225,9 @@ class NotSmoothKind(Kind):
     def check(self, ctx, stated):
         an = ctx.analysis()
         k = stated["class"]
+        if not an.sum_rules:
+            info, lines = sum_rule_failure(an)
+            return verified(info, lines + ["a scheme without a limit function generates no C^k limit"])
         t = an.test(k + 1)
         evidence = describe_test(t, an.m)
         info = {"status": t.status}
@@ -215,8 +238,11 @@ class NotSmoothKind(Kind):
                            f"the scheme is C^{k}")
         if t.status == "undecided":
             return inconclusive(info, evidence + [BUDGET_HINT])
-        method = Method.EXACT if t.lower_bound is None or t.lower_bound.radius.exactly_one \
-            else Method.CERTIFIED
+        method = Method.EXACT if t.lower_bound is None else Method.CERTIFIED
+        h = an.holder
+        evidence.append(f"Rioul's Hoelder exponent is in [{h.lower.lower()}, {h.upper.upper()}]"
+                        + (f" < {k}: the statement holds for a basic limit function with stable shifts"
+                           if h.upper < k else ""))
         return gap(info, evidence + [
             f"the contractivity test is only sufficient: its failure shows that it cannot prove "
             f"C^{k}, and disproves C^{k} only when the basic limit function has stable shifts, "
@@ -248,8 +274,8 @@ class OptimalParameterKind(Kind):
                              f"{scheme.key} with 'at'")
         if name in claim.at:
             bad(claim, "at", f"{name} is the parameter the claim varies; do not fix it in 'at'")
-        value = reader.exact("value")
-        others = reader.exact_list("compare_with", required=False) or []
+        value = reader.exact("value", rational=True)
+        others = reader.exact_list("compare_with", required=False, rational=True) or []
         for field, v in [("value", value)] + [(f"compare_with[{i}]", o) for i, o in enumerate(others)]:
             dom = scheme.parameters[name].domain
             if not v.is_number or (dom is not None and not dom.contains(v)):

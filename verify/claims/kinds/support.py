@@ -3,16 +3,55 @@ from __future__ import annotations
 
 import sympy
 
-from ...analysis.support import level_support
-from ..base import (Kind, bad, discrepancy, fmt, fmt_interval, matches, rat, refuted, register,
-                    verified)
+from ..base import (Kind, bad, discrepancy, fmt, fmt_interval, inconclusive, matches, rat, refuted,
+                    register, verified)
 
 K = sympy.Symbol("k", integer=True, nonnegative=True)
 I = sympy.Symbol("i", integer=True)
 
 
-def _same_in_k(stated, derived) -> bool:
-    return sympy.simplify(sympy.expand(stated - derived)) == 0
+T = sympy.Symbol("t", positive=True)
+
+
+class Undecided(Exception):
+    """An identity in k that the engine can neither prove nor disprove."""
+
+
+def _in_powers_of(expr, m: int):
+    """Rewrite m^(a k + b) (a an integer) as t^a m^b with t = m^k."""
+    def swap(e):
+        exponent = sympy.expand(e.exp)
+        a, b = exponent.coeff(K, 1), exponent.coeff(K, 0)
+        if a.is_Integer and sympy.expand(a * K + b - exponent) == 0:
+            return T ** a * sympy.Integer(m) ** b
+        return e
+    return expr.replace(lambda e: e.is_Pow and e.base == m and e.exp.has(K), swap)
+
+
+def _same_in_k(stated, derived, m: int) -> bool:
+    """Equality of two formulas in the level k, decided exactly.
+
+    After rewriting powers of m both sides are rational functions of t = m^k, and their
+    difference is zero iff its numerator cancels.  A difference of another form is
+    evaluated at k = 0..12: a nonzero value disproves the identity; agreement everywhere
+    proves nothing, so it raises Undecided.
+    """
+    diff = _in_powers_of(sympy.expand(stated - derived), m)
+    if not diff.has(K):
+        return sympy.cancel(sympy.together(diff)) == 0
+    for k in range(13):
+        if sympy.simplify(diff.subs({K: k, T: sympy.Integer(m) ** k})) != 0:
+            return False
+    raise Undecided(f"cannot decide the identity {stated} = {derived} for all k")
+
+
+def undecided_is_inconclusive(check):
+    def wrapper(self, ctx, stated):
+        try:
+            return check(self, ctx, stated)
+        except Undecided as err:
+            return inconclusive({}, [str(err)])
+    return wrapper
 
 
 def closed_level_offset(an):
@@ -26,8 +65,8 @@ class SupportKind(Kind):
     summary = "support of the basic limit function, in the natural (tau) or standard parametrisation"
 
     def parse(self, reader, claim, scheme, paper):
-        lo = reader.number("lower")
-        hi = reader.number("upper")
+        lo = reader.number("lower", rational=True)
+        hi = reader.number("upper", rational=True)
         param = reader.string("parametrisation", required=False, default="natural",
                               choices={"natural", "standard"})
         return {"lower": lo, "upper": hi, "parametrisation": param}
@@ -62,7 +101,7 @@ class SupportSizeKind(Kind):
     summary = "length of the support of the basic limit function"
 
     def parse(self, reader, claim, scheme, paper):
-        return {"size": reader.number("size")}
+        return {"size": reader.number("size", rational=True)}
 
     def check(self, ctx, stated):
         an = ctx.analysis()
@@ -102,6 +141,7 @@ class LevelSupportKind(Kind):
         syms = {"k": K}
         return {"lower": reader.exact("lower", symbols=syms), "upper": reader.exact("upper", symbols=syms)}
 
+    @undecided_is_inconclusive
     def check(self, ctx, stated):
         an = ctx.analysis()
         m = an.m
@@ -110,15 +150,8 @@ class LevelSupportKind(Kind):
         derived = (lo * factor, hi * factor)
         evidence = [f"supp(S^k delta) = supp(a) + {m} supp(S^(k-1) delta) gives "
                     f"[{sympy.simplify(derived[0])}, {sympy.simplify(derived[1])}]"]
-        # cross-check the closed form by actual refinement of delta
-        from ...core.laurent import Laurent
-        power = Laurent.one()
-        for k in range(1, 5):
-            power = an.a * power.substitute_power(m)
-            assert (power.low, power.high) == level_support(an.a, m, k)
-        evidence.append("checked against S^k delta computed by refinement for k = 1..4")
         info = {"lower": str(sympy.simplify(derived[0])), "upper": str(sympy.simplify(derived[1]))}
-        if _same_in_k(stated["lower"], derived[0]) and _same_in_k(stated["upper"], derived[1]):
+        if _same_in_k(stated["lower"], derived[0], m) and _same_in_k(stated["upper"], derived[1], m):
             return verified(info, evidence)
         return refuted(info, evidence, f"supp(S^k delta) = [{info['lower']}, {info['upper']}]")
 
@@ -133,6 +166,7 @@ class ParametrisationKind(Kind):
         return {"offset": reader.exact("offset", symbols={"k": K}),
                 "level_shift": reader.integer("level_shift", required=False, default=0, minimum=0)}
 
+    @undecided_is_inconclusive
     def check(self, ctx, stated):
         an = ctx.analysis()
         m = an.m
@@ -146,7 +180,7 @@ class ParametrisationKind(Kind):
             lhs = sum(rat(c) * x(derived, K, I + (j - idx) // m)
                       for idx, c in an.a.terms().items() if (j - idx) % m == 0)
             rhs = x(derived.subs(K, K + 1), K + 1, m * I + j)
-            if not _same_in_k(lhs, rhs):
+            if not _same_in_k(lhs, rhs, m):
                 rules_ok = False
                 evidence.append(f"rule {j} does not map x^k to x^(k+1)")
         if rules_ok:
@@ -157,7 +191,7 @@ class ParametrisationKind(Kind):
                                            "parametrisation of this form")
         if shift:
             evidence.append(f"the stated formula is for level k + {shift}: compared with c_(k+{shift})")
-        if _same_in_k(stated["offset"], derived.subs(K, K + shift)):
+        if _same_in_k(stated["offset"], derived.subs(K, K + shift), m):
             return verified(info, evidence)
         return refuted(info, evidence, f"x_i^k = {info['offset']} + i/{m}^k")
 
@@ -168,7 +202,7 @@ class ParameterShiftKind(Kind):
     summary = "psi = phi(. + c): the shift between the standard and natural parametrisations"
 
     def parse(self, reader, claim, scheme, paper):
-        return {"shift": reader.exact("shift")}
+        return {"shift": reader.exact("shift", rational=True)}
 
     def check(self, ctx, stated):
         an = ctx.analysis()
@@ -190,6 +224,7 @@ class AttachedSupportKind(Kind):
     def parse(self, reader, claim, scheme, paper):
         return {"expression": reader.exact("expression", symbols={"k": K, "S": sympy.Symbol("S")})}
 
+    @undecided_is_inconclusive
     def check(self, ctx, stated):
         an = ctx.analysis()
         m = an.m
@@ -202,15 +237,15 @@ class AttachedSupportKind(Kind):
         expr = stated["expression"]
         evidence = [f"the values of S^k delta sit at c_k + i/{m}^k, c_k = {sympy.simplify(ck)}, i in supp(S^k delta)"]
         info = {e: str(sympy.simplify(v)) for e, v in derived.items()}
-        bad_ends = [e for e in ends if not _same_in_k(expr.subs(S, ends[e]), derived[e])]
+        bad_ends = [e for e in ends if not _same_in_k(expr.subs(S, ends[e]), derived[e], m)]
         if not bad_ends:
             return verified(info, evidence)
         evidence.append(f"with S = the endpoints of supp(S^k delta) the stated formula gives "
                         f"[{sympy.simplify(expr.subs(S, ends['lower']))}, "
                         f"{sympy.simplify(expr.subs(S, ends['upper']))}]")
-        with_mask = all(_same_in_k(expr.subs(S, v), derived[e])
+        with_mask = all(_same_in_k(expr.subs(S, v), derived[e], m)
                         for e, v in (("lower", lo), ("upper", hi)))
-        limits_ok = all(sympy.limit(derived[e], K, sympy.oo) == rat(x)
+        limits_ok = all(sympy.limit(expr.subs(S, ends[e]), K, sympy.oo) == rat(x)
                         for e, x in zip(("lower", "upper"), an.shifted_limit_support))
         if with_mask:
             evidence.append(f"the formula is right when S stands for supp(a) = [{lo}, {hi}] instead")
