@@ -27,6 +27,7 @@ baseline: install
 bench: install
 	$(PY) benchmarks/bench_norms.py
 	$(PY) benchmarks/bench_holder.py
+	$(PY) benchmarks/bench_families.py
 
 clean:
 	rm -rf $(VENV) reports/verdicts.json reports/index.html .pytest_cache

@@ -375,3 +375,21 @@ def test_kinds_lists_the_mask_kind(capsys):
     status, out, err = run_main(capsys, "kinds")
     assert status == 0
     assert any(line.split()[0] == "mask" for line in out.splitlines())
+
+
+def test_analyze_family_prints_certified_range(capsys):
+    rc = main(["analyze", "--arity", "2", "--lowest", "-3", "--mask", "[-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w]",
+               "--parameter", "w", "--interval", "(0, 1/8)"])
+    out = capsys.readouterr().out
+    assert rc == 0 and "C^1: certified for every w in (0, 1/8)" in out
+
+
+@pytest.mark.parametrize("extra, fragment", [
+    (["--parameter", "w"], "give --parameter and --interval together"),
+    (["--parameter", "w", "--interval", "(0, pi)"], "rational ends"),
+    (["--parameter", "pi", "--interval", "(0, 1)"], "cannot be a parameter name"),
+])
+def test_analyze_family_bad_input(capsys, extra, fragment):
+    rc = main(["analyze", "--arity", "2", "--mask", "[w, 1, w]"] + extra)
+    err = capsys.readouterr().err
+    assert rc == 2 and fragment in err and len(err.strip().splitlines()) == 1

@@ -69,13 +69,20 @@ def build_parser() -> argparse.ArgumentParser:
                                          "support, reproduction, approximation order.",
                              epilog='Examples: analyze --arity 2 --lowest -3 --mask '
                                     '"[-1, 0, 9, 16, 9, 0, -1]/16"   |   analyze --arity 2 '
-                                    '--mask "(1 + z)^4/(8*z^2)"')
+                                    '--mask "(1 + z)^4/(8*z^2)"   |   analyze --arity 2 --lowest -3 '
+                                    '--mask "[-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w]" --parameter w '
+                                    '--interval "(0, 1/8)"')
     analyze.add_argument("--arity", type=int, required=True, metavar="M", help="arity m >= 2")
     analyze.add_argument("--mask", required=True, metavar="EXPR",
                          help="a coefficient list such as \"[1, 3, 3, 1]/4\" (with --lowest) "
                               "or a Laurent polynomial in z")
     analyze.add_argument("--lowest", type=int, metavar="I",
                          help="index of the first coefficient of a list (default: centred)")
+    analyze.add_argument("--parameter", metavar="NAME",
+                         help="the mask is a polynomial in this parameter; needs --interval")
+    analyze.add_argument("--interval", metavar="RANGE",
+                         help="parameter range such as \"(0, 1/50)\": prints the certified "
+                              "smoothness range of the family")
     analyze.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks")
     _add_budget(analyze)
 
@@ -183,8 +190,16 @@ def cmd_kinds(args) -> int:
 
 
 def cmd_analyze(args) -> int:
-    from .render.analysis_text import analyze_text
-    print(analyze_text(args.arity, args.mask, args.lowest, _budget(args)))
+    from .core.errors import InputError, Where
+    from .render.analysis_text import analyze_text, family_text
+    if (args.parameter is None) != (args.interval is None):
+        raise InputError(Where("command line", field="--parameter"),
+                         "give --parameter and --interval together")
+    if args.parameter is not None:
+        print(family_text(args.arity, args.mask, args.lowest, args.parameter, args.interval,
+                          _budget(args)))
+    else:
+        print(analyze_text(args.arity, args.mask, args.lowest, _budget(args)))
     return EXIT_OK
 
 

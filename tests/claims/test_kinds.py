@@ -131,9 +131,13 @@ def test_parametric_family_at_a_point(tmp_path):
     assert r.verdict.value == "refuted"
 
 
-def test_range_claim_is_inconclusive(tmp_path):
-    r = verdict(tmp_path, claim("smoothness", "{ class = 1 }", "fam", 'domain = { w = "(0, 1/16)" }'))
-    assert r.verdict.value == "inconclusive" and r.method.value == "none"
+def test_range_claims(tmp_path):
+    # the 4-point family -w, 1/2 + w, 1/2 + w, -w: C^1 on (0, 1/8) (Dyn, Gregory, Levin 1987)
+    r = verdict(tmp_path, claim("smoothness", "{ class = 1 }", "fam", 'domain = { w = "(0, 1/8)" }'))
+    assert r.verdict.value == "verified" and r.method.value == "exact"
+    # C^2 fails: the family has only 4 smoothing factors at w = 1/16 and fewer elsewhere
+    r = verdict(tmp_path, claim("smoothness", "{ class = 2 }", "fam", 'domain = { w = "(0, 1/8)" }'))
+    assert r.verdict.value != "verified"
 
 
 def test_comparison(tmp_path):

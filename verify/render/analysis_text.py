@@ -36,6 +36,68 @@ def parse_mask(text: str, lowest: int | None) -> Laurent:
     return a
 
 
+def parse_family(text: str, lowest: int | None, name: str):
+    """A mask polynomial in one parameter, as PolyLaurent."""
+    from ..analysis.families import PolyLaurent
+    from ..core.loader import _IDENT, RESERVED
+    if not _IDENT.match(name) or name in RESERVED:
+        raise InputError(Where("command line", field="--parameter"), f"{name!r} cannot be a parameter name")
+    t = sympy.Symbol(name)
+    try:
+        if text.strip().startswith("["):
+            coeffs = parse_list_safe(text, {name: t})
+            low = -(len(coeffs) // 2) if lowest is None else lowest
+            terms = {low + i: c for i, c in enumerate(coeffs)}
+        else:
+            terms = laurent_terms(parse_expr_safe(text, {"z": Z, name: t}), WHERE)
+    except ExprError as err:
+        raise InputError(WHERE, str(err)) from None
+    import flint
+    out = {}
+    for i, c in terms.items():
+        try:
+            poly = sympy.Poly(sympy.expand(c), t)
+        except sympy.PolynomialError:
+            raise InputError(WHERE, f"coefficient of z^{i} is not a polynomial in {name}") from None
+        if not all(v.is_Rational for v in poly.all_coeffs()):
+            raise InputError(WHERE, f"coefficient of z^{i} is not a polynomial in {name} over Q")
+        out[i] = flint.fmpq_poly([to_fmpq(v) for v in reversed(poly.all_coeffs())])
+    family = PolyLaurent(out)
+    if not family.terms:
+        raise InputError(WHERE, "the mask is empty or all zero")
+    return family
+
+
+def family_text(arity: int, text: str, lowest: int | None, name: str, interval: str,
+                budget: Budget) -> str:
+    """The certified smoothness range of a one-parameter family over an interval."""
+    from ..analysis.families import certify_smoothness_range
+    from ..core.loader import parse_domain
+    if arity < 2:
+        raise InputError(Where("command line", field="--arity"), f"arity must be >= 2, got {arity}")
+    family = parse_family(text, lowest, name)
+    dom = parse_domain(interval, Where("command line", field="--interval"))
+    if not (dom.lower.is_Rational and dom.upper.is_Rational):
+        raise InputError(Where("command line", field="--interval"), "the interval needs rational ends")
+    lo, hi = to_fmpq(dom.lower), to_fmpq(dom.upper)
+    out = [f"Family in {name} over {dom} (arity {arity}); C^k by contractivity of (1/{arity}) S_(k+1), "
+           "certified exactly (Sturm sequences) piece by piece"]
+    for k in range(0, budget.max_class + 1):
+        res = certify_smoothness_range(family, arity, k, lo, hi, not dom.lower_closed,
+                                       not dom.upper_closed, max_steps=min(budget.max_steps, 8),
+                                       parameter=name)
+        pieces = ", ".join(f"[{a}, {b}]" for a, b in res.merged()) or "none"
+        if res.complete:
+            out.append(f"  C^{k}: certified for every {name} in {dom}")
+            continue
+        out.append(f"  C^{k}: certified on {pieces}; not certified on "
+                   + ", ".join(f"[{a}, {b}]" for a, b, _ in res.failed[:8])
+                   + (" ..." if len(res.failed) > 8 else "")
+                   + (f" ({res.failed[0][2]})" if res.failed else ""))
+        break
+    return "\n".join(out)
+
+
 def analyze_text(arity: int, text: str, lowest: int | None, budget: Budget) -> str:
     if arity < 2:
         raise InputError(Where("command line", field="--arity"), f"arity must be >= 2, got {arity}")

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import operator
 
+import flint
+
 import sympy
 
 from ..base import (Kind, bad, discrepancy, fmt, gap, inconclusive, matches, rat, refuted,
@@ -14,12 +16,76 @@ BUDGET_HINT = ("raise the budget (--max-steps for ||((1/m) S_n)^L||, --max-word-
                "products of transition matrices)")
 
 
-def _range_inconclusive(ctx):
-    names = ", ".join(f"{k} in {v}" for k, v in ctx.claim.domain.items())
-    return inconclusive({"domain": names},
-                        [f"the claim is made for a parameter range ({names}); certifying a range "
-                         "needs interval arithmetic over the parameter, which this version does not "
-                         "do; give a point with 'at' to check one member"])
+def _range_result(ctx, k: int):
+    """C^k for every parameter value of a range: exact Sturm certification piece by piece."""
+    import flint
+    from ...analysis.families import PolyLaurent, certify_smoothness_range
+    from ...core.laurent import to_fmpq
+    (name, dom), = ctx.claim.domain.items()
+    scheme = ctx.scheme
+    try:
+        family = PolyLaurent.from_scheme(scheme, name, ctx.claim.at)
+    except ValueError as err:
+        return inconclusive({"domain": f"{name} in {dom}"}, [f"{err}: range certification needs a mask "
+                                                             "polynomial in the parameter"])
+    if not (dom.lower.is_Rational and dom.upper.is_Rational):
+        return inconclusive({"domain": f"{name} in {dom}"}, ["the range has irrational ends; "
+                                                             "certification needs rational ones"])
+    lo, hi = to_fmpq(dom.lower), to_fmpq(dom.upper)
+    steps = min(ctx.budget.max_steps, 8)
+    res = certify_smoothness_range(family, scheme.arity, k, lo, hi, not dom.lower_closed,
+                                   not dom.upper_closed, max_steps=steps, parameter=name)
+    pieces = ", ".join(f"[{a}, {b}] (L = {L})" for a, b, L in sorted(res.certified, key=lambda c: c[0]))
+    evidence = [f"((1/{scheme.arity}) S_{k + 1})^L over {name} in {dom}: the class sums are polynomials in "
+                f"{name} on pieces where no coefficient changes sign; 1 - sum > 0 is decided by Sturm "
+                "sequences over Q",
+                f"certified pieces: {pieces or 'none'}"]
+    info = {"domain": f"{name} in {dom}", "certified": [f"[{a}, {b}]" for a, b in res.merged()],
+            "uncertified": [f"[{a}, {b}]" for a, b, _ in res.failed]}
+    wider = _widest_certified(family, scheme, k, lo, hi, dom, steps, name)
+    if wider is not None:
+        info["widest_certified_around_claim"] = wider
+        evidence.append(f"the widest interval around the claim certified the same way: {wider}")
+    if res.complete:
+        return verified(info, evidence + [f"hence C^{k} for every {name} in {dom}"])
+    evidence.append("not certified: " + ", ".join(f"[{a}, {b}] ({why})" for a, b, why in res.failed[:6]))
+    for a, b, _ in res.failed[:6]:
+        mid = (a + b) / 2
+        value = sympy.Rational(int(mid.p), int(mid.q))
+        t = ctx.analysis(scheme.key, {**ctx.claim.at, name: value}).test(k + 1)
+        if t.status in ("not-contractive", "no-difference-scheme"):
+            info["counterexample"] = f"{name} = {value}"
+            return gap(info, evidence + describe_test(t, scheme.arity) + [
+                f"at {name} = {value} the contractivity test certainly fails, so C^{k} on the whole "
+                "range is not established (a failed sufficient test disproves C^k only for stable "
+                "shifts)"], f"C^{k} is certified for {name} in " + ", ".join(info["certified"]))
+    return inconclusive(info, evidence + [BUDGET_HINT])
+
+
+def _widest_certified(family, scheme, k, lo, hi, dom, steps, name):
+    """How far the certified range extends beyond each end of the claimed one (half its width)."""
+    from ...analysis.families import certify_smoothness_range
+    from ...core.laurent import to_fmpq
+    width = hi - lo
+    outer_lo, outer_hi = lo - width / 2, hi + width / 2
+    pdom = scheme.parameters[name].domain
+    if pdom is not None:
+        if pdom.lower.is_Rational and to_fmpq(pdom.lower) > outer_lo:
+            outer_lo = to_fmpq(pdom.lower)
+        if pdom.upper.is_Rational and to_fmpq(pdom.upper) < outer_hi:
+            outer_hi = to_fmpq(pdom.upper)
+
+    def run(a, b, open_a, open_b):
+        return certify_smoothness_range(family, scheme.arity, k, a, b, open_a, open_b,
+                                        max_steps=steps, max_intervals=80, parameter=name).merged()
+    upper = next((b for a, b in run(lo, outer_hi, not dom.lower_closed, True) if a == lo), hi)
+    lower = next((a for a, b in run(outer_lo, hi, True, not dom.upper_closed) if b == hi), lo)
+    upper, lower = max(upper, hi), min(lower, lo)
+    if upper == hi and lower == lo:
+        return None
+    return (("[" if lower < lo or dom.lower_closed else "(") + f"{lower}, {upper}"
+            + ("]" if upper > hi or dom.upper_closed else ")") + " (the search looks half the claimed "
+            "width beyond each end)")
 
 
 def describe_test(t, m) -> list[str]:
@@ -198,7 +264,7 @@ class SmoothnessKind(Kind):
 
     def check(self, ctx, stated):
         if ctx.claim.domain:
-            return _range_inconclusive(ctx)
+            return _range_result(ctx, stated["class"])
         return _smoothness_result(ctx, stated["class"], stated["maximal"])
 
 
@@ -274,8 +340,15 @@ class OptimalParameterKind(Kind):
                              f"{scheme.key} with 'at'")
         if name in claim.at:
             bad(claim, "at", f"{name} is the parameter the claim varies; do not fix it in 'at'")
+        if set(claim.domain) - {name}:
+            bad(claim, "domain", f"only the varied parameter {name} may have a range")
         value = reader.exact("value", rational=True)
         others = reader.exact_list("compare_with", required=False, rational=True) or []
+        if name in claim.domain:       # sample the claimed range too: 8 equally spaced points
+            d = claim.domain[name]
+            if not (d.lower.is_Rational and d.upper.is_Rational):
+                bad(claim, f"domain.{name}", "the comparison range needs rational ends")
+            others = others + [d.lower + (d.upper - d.lower) * sympy.Rational(j, 9) for j in range(1, 9)]
         for field, v in [("value", value)] + [(f"compare_with[{i}]", o) for i, o in enumerate(others)]:
             dom = scheme.parameters[name].domain
             if not v.is_number or (dom is not None and not dom.contains(v)):
@@ -298,7 +371,14 @@ class OptimalParameterKind(Kind):
                 record["holder"] = [str(h.lower.lower()), str(h.upper.upper())]
             info[f"{name}={v}"] = record
             evidence.append(line)
+        best = info[f"{name}={stated['value']}"].get("holder")
+        better = [key for key, rec in info.items() if best and rec.get("holder")
+                  and flint.arb(rec["holder"][0]) > flint.arb(best[1])]
+        if better:
+            evidence.append("certified larger Rioul exponents than at the claimed value: " + ", ".join(better)
+                            + "; a larger true exponent at the claimed value would need unstable shifts")
+            return gap(info, evidence, f"{better[0]} is smoother by Rioul's exponent", Method.CERTIFIED)
         evidence.append("optimality over the whole parameter range needs the regularity certified "
-                        "as a function of the parameter on a covering of the range, which this "
-                        "version does not do; the values above are evidence at sample points")
+                        "on a covering of the range, which this version does not do; the values "
+                        "above are certified at sample points only")
         return inconclusive(info, evidence)

@@ -1,0 +1,263 @@
+"""Certified smoothness over a parameter range for a mask polynomial in one parameter.
+
+For a family a(z; t) whose coefficients are polynomials in t, the coefficients of the
+L-step symbol of (1/m) S_n are polynomials in t too, and on a parameter interval where
+none of them changes sign, every residue-class sum f_r(t) = sum_j |c_j(t)| is one
+polynomial.  ||((1/m) S_n)^L|| < 1 on the interval is then the positivity of the
+polynomials 1 - f_r, which is decided exactly with Sturm sequences over Q (no floating
+point, no sampling).  Coefficients that change sign inside the interval are handled by
+taking every sign pattern (an upper bound), or by bisection.  Roots at an open end of the
+claimed range are allowed, so a range like (0, 1/50) whose end scheme is not smooth can
+still be certified up to that end.
+
+Contractivity of (1/m) S_{k+1} for every t in the interval gives C^k for every t
+(Dyn-Levin 2002), provided the sub-mask sums are 1 for every t (checked exactly).
+"""
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+
+import flint
+import sympy
+
+from ..core.laurent import to_fmpq
+
+__all__ = ["PolyLaurent", "RangeResult", "certify_smoothness_range", "sturm_count",
+           "difference_family", "iterated_family", "norm_below_one"]
+
+X = flint.fmpq_poly([0, 1])
+
+
+# ----------------------------------------------------------------------------- Sturm
+def _squarefree(p: flint.fmpq_poly) -> flint.fmpq_poly:
+    g = p.gcd(p.derivative())
+    return p if g.degree() <= 0 else p // g
+
+
+def _sign_changes(seq, x) -> int:
+    signs = [v for v in (s(x) for s in seq) if v != 0]
+    return sum(1 for a, b in zip(signs, signs[1:]) if (a > 0) != (b > 0))
+
+
+def sturm_count(p: flint.fmpq_poly, lo: flint.fmpq, hi: flint.fmpq) -> int:
+    """Distinct real roots of p in the open interval (lo, hi); p(lo), p(hi) != 0 required."""
+    p = _squarefree(p)
+    if p.degree() <= 0:
+        return 0
+    seq = [p, p.derivative()]
+    while True:
+        r = -(seq[-2] % seq[-1])
+        if r.is_zero():
+            break
+        seq.append(r)
+    return _sign_changes(seq, lo) - _sign_changes(seq, hi)
+
+
+def _strip_end_roots(p, lo, hi):
+    """Divide out roots at the ends: p = (t - lo)^a (hi - t)^b q with q(lo), q(hi) != 0."""
+    left, right = X - lo, hi - X
+    while p(lo) == 0 and not p.is_zero():
+        p = p // left
+    while p(hi) == 0 and not p.is_zero():
+        p = p // right
+    return p
+
+
+def sign_on(p: flint.fmpq_poly, lo, hi) -> int | None:
+    """+1 / -1 if p has one sign on the open interval (lo, hi), 0 if p = 0, None if it changes."""
+    if p.is_zero():
+        return 0
+    q = _strip_end_roots(p, lo, hi)
+    if sturm_count(q, lo, hi):
+        return None
+    return 1 if p((lo + hi) / 2) > 0 else -1
+
+
+def positive_on(g: flint.fmpq_poly, lo, hi, zero_ok_lo: bool, zero_ok_hi: bool) -> bool:
+    """g > 0 on [lo, hi], except that g may vanish at an end flagged zero_ok."""
+    if g.is_zero():
+        return False
+    if zero_ok_lo:
+        while g(lo) == 0:
+            g = g // (X - lo)
+    if zero_ok_hi:
+        while g(hi) == 0:
+            g = g // (hi - X)
+    if g(lo) <= 0 or g(hi) <= 0:
+        return False
+    return sturm_count(g, lo, hi) == 0
+
+
+# ----------------------------------------------------------------------------- algebra
+class PolyLaurent:
+    """sum_i c_i(t) z^i with c_i in Q[t] (fmpq_poly), as {i: c_i}."""
+
+    __slots__ = ("terms",)
+
+    def __init__(self, terms: dict[int, flint.fmpq_poly]):
+        self.terms = {i: c for i, c in terms.items() if not c.is_zero()}
+
+    @classmethod
+    def from_scheme(cls, scheme, parameter: str, fixed=None) -> "PolyLaurent":
+        t = scheme.parameters[parameter].symbol
+        subs = {scheme.parameters[k].symbol: v for k, v in (fixed or {}).items()}
+        terms = {}
+        for i, expr in scheme.mask.items():
+            e = sympy.expand(expr.subs(subs)) if subs else expr
+            poly = sympy.Poly(e, t)
+            if not all(c.is_Rational for c in poly.all_coeffs()) or (e.free_symbols - {t}):
+                raise ValueError(f"mask coefficient a_{i} is not a polynomial in {parameter} with "
+                                 "rational coefficients")
+            terms[i] = flint.fmpq_poly([to_fmpq(c) for c in reversed(poly.all_coeffs())])
+        return cls(terms)
+
+    def __mul__(self, other: "PolyLaurent") -> "PolyLaurent":
+        out: dict[int, flint.fmpq_poly] = {}
+        for i, c in self.terms.items():
+            for j, d in other.terms.items():
+                out[i + j] = out.get(i + j, flint.fmpq_poly([])) + c * d
+        return PolyLaurent(out)
+
+    def scale(self, s) -> "PolyLaurent":
+        return PolyLaurent({i: c * s for i, c in self.terms.items()})
+
+    def shift(self, k: int) -> "PolyLaurent":
+        return PolyLaurent({i + k: c for i, c in self.terms.items()})
+
+    def substitute_power(self, m: int) -> "PolyLaurent":
+        return PolyLaurent({i * m: c for i, c in self.terms.items()})
+
+    def divide_cyclic(self, m: int) -> "PolyLaurent | None":
+        """Exact division by 1 + z + ... + z^(m-1) over Q[t]; None if a remainder is left."""
+        if not self.terms:
+            return PolyLaurent({})
+        lo, hi = min(self.terms), max(self.terms)
+        rem = {i: self.terms.get(i, flint.fmpq_poly([])) for i in range(lo, hi + 1)}
+        quotient = {}
+        for top in range(hi, lo + m - 2, -1):           # synthetic division from the top
+            q = rem[top]
+            if q.is_zero():
+                continue
+            deg = top - (m - 1)
+            quotient[deg] = q
+            for j in range(m):
+                rem[deg + j] = rem[deg + j] - q
+        if any(not rem[i].is_zero() for i in range(lo, min(lo + m - 1, hi + 1))):
+            return None
+        return PolyLaurent(quotient)
+
+    def at(self, value) -> dict[int, flint.fmpq]:
+        return {i: c(value) for i, c in self.terms.items()}
+
+
+def difference_family(a: PolyLaurent, m: int, n: int) -> PolyLaurent | None:
+    """(1/m) S_n for the family: (m z^(m-1)/(1+...+z^(m-1)))^n a / m, or None."""
+    current = a
+    for _ in range(n):
+        q = current.divide_cyclic(m)
+        if q is None:
+            return None
+        current = q.shift(m - 1).scale(m)
+    return current.scale(flint.fmpq(1, m))
+
+
+def iterated_family(b: PolyLaurent, m: int, steps: int) -> PolyLaurent:
+    result = b
+    for _ in range(1, steps):
+        result = b * result.substitute_power(m)
+    return result
+
+
+# ----------------------------------------------------------------------------- certification
+def _classes(bl: PolyLaurent, modulus: int) -> list[list[flint.fmpq_poly]]:
+    groups: dict[int, list] = {}
+    for i, c in bl.terms.items():
+        groups.setdefault(i % modulus, []).append(c)
+    return list(groups.values())
+
+
+def norm_below_one(bl: PolyLaurent, modulus: int, lo, hi, open_lo: bool, open_hi: bool,
+                   max_patterns: int = 3):
+    """True if ||.|| < 1 on the interval, False if some class sum reaches 1, None: split."""
+    for coeffs in _classes(bl, modulus):
+        fixed, loose = flint.fmpq_poly([]), []
+        for c in coeffs:
+            s = sign_on(c, lo, hi)
+            if s is None:
+                loose.append(c)
+            else:
+                fixed = fixed + c * s
+        if len(loose) > max_patterns:
+            return None
+        for signs in itertools.product((1, -1), repeat=len(loose)):
+            g = 1 - fixed - sum((c * s for c, s in zip(loose, signs)), flint.fmpq_poly([]))
+            if not positive_on(g, lo, hi, open_lo, open_hi):
+                return None if loose else False
+    return True
+
+
+@dataclass
+class RangeResult:
+    """Where C^k holds for every parameter value, with the L that proves each piece."""
+    parameter: str
+    order: int                                   # n of (1/m) S_n, = k + 1
+    certified: list[tuple] = field(default_factory=list)     # (lo, hi, L)
+    failed: list[tuple] = field(default_factory=list)        # (lo, hi, reason)
+    counterexamples: list[tuple] = field(default_factory=list)  # (value, evidence)
+    intervals_examined: int = 0
+
+    @property
+    def complete(self) -> bool:
+        return not self.failed
+
+    def merged(self) -> list[tuple]:
+        out = []
+        for lo, hi, _ in sorted(self.certified, key=lambda c: c[0]):
+            if out and out[-1][1] == lo:
+                out[-1] = (out[-1][0], hi)
+            else:
+                out.append((lo, hi))
+        return out
+
+
+def certify_smoothness_range(a: PolyLaurent, m: int, k: int, lo, hi, open_lo: bool,
+                             open_hi: bool, max_steps: int = 8, min_width=flint.fmpq(1, 10 ** 6),
+                             max_intervals: int = 400, parameter: str = "t") -> RangeResult:
+    """Certify C^k on the parameter interval by contractivity of (1/m) S_(k+1)."""
+    result = RangeResult(parameter, k + 1)
+    sums = [flint.fmpq_poly([])] * m
+    for i, c in a.terms.items():
+        sums[i % m] = sums[i % m] + c
+    if any(s != 1 for s in sums):
+        result.failed.append((lo, hi, "the sub-mask sums are not identically 1 in the parameter"))
+        return result
+    b = difference_family(a, m, k + 1)
+    if b is None:
+        result.failed.append((lo, hi, f"(1+...+z^{m - 1})^{k + 1} does not divide the symbol "
+                                      "for every parameter value"))
+        return result
+    powers = {}
+    queue = [(flint.fmpq(lo), flint.fmpq(hi), open_lo, open_hi)]
+    while queue:
+        a_lo, a_hi, o_lo, o_hi = queue.pop(0)
+        result.intervals_examined += 1
+        done, split = False, False
+        for L in range(1, max_steps + 1):
+            if L not in powers:
+                powers[L] = iterated_family(b, m, L)
+            verdict = norm_below_one(powers[L], m ** L, a_lo, a_hi, o_lo, o_hi)
+            if verdict:
+                result.certified.append((a_lo, a_hi, L))
+                done = True
+                break
+            split = split or verdict is None
+        if done:
+            continue
+        if a_hi - a_lo > min_width and result.intervals_examined < max_intervals:
+            mid = (a_lo + a_hi) / 2
+            queue.append((a_lo, mid, o_lo, False))
+            queue.append((mid, a_hi, False, o_hi))
+        else:
+            result.failed.append((a_lo, a_hi, f"no L <= {max_steps} certifies this piece"))
+    return result
