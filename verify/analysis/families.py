@@ -223,7 +223,8 @@ class RangeResult:
 
 def certify_smoothness_range(a: PolyLaurent, m: int, k: int, lo, hi, open_lo: bool,
                              open_hi: bool, max_steps: int = 8, min_width=flint.fmpq(1, 10 ** 6),
-                             max_intervals: int = 400, parameter: str = "t") -> RangeResult:
+                             max_intervals: int = 120, max_classes: int = 2 ** 12,
+                             parameter: str = "t") -> RangeResult:
     """Certify C^k on the parameter interval by contractivity of (1/m) S_(k+1)."""
     result = RangeResult(parameter, k + 1)
     sums = [flint.fmpq_poly([])] * m
@@ -244,6 +245,8 @@ def certify_smoothness_range(a: PolyLaurent, m: int, k: int, lo, hi, open_lo: bo
         result.intervals_examined += 1
         done, split = False, False
         for L in range(1, max_steps + 1):
+            if m ** L > max_classes:          # polynomial class sums get expensive beyond this
+                break
             if L not in powers:
                 powers[L] = iterated_family(b, m, L)
             verdict = norm_below_one(powers[L], m ** L, a_lo, a_hi, o_lo, o_hi)
@@ -254,7 +257,7 @@ def certify_smoothness_range(a: PolyLaurent, m: int, k: int, lo, hi, open_lo: bo
             split = split or verdict is None
         if done:
             continue
-        if a_hi - a_lo > min_width and result.intervals_examined < max_intervals:
+        if a_hi - a_lo > min_width and result.intervals_examined + len(queue) < max_intervals:
             mid = (a_lo + a_hi) / 2
             queue.append((a_lo, mid, o_lo, False))
             queue.append((mid, a_hi, False, o_hi))

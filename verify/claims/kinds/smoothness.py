@@ -77,7 +77,8 @@ def _widest_certified(family, scheme, k, lo, hi, dom, steps, name):
 
     def run(a, b, open_a, open_b):
         return certify_smoothness_range(family, scheme.arity, k, a, b, open_a, open_b,
-                                        max_steps=steps, max_intervals=80, parameter=name).merged()
+                                        max_steps=min(steps, 4), max_intervals=24,
+                                        parameter=name).merged()
     upper = next((b for a, b in run(lo, outer_hi, not dom.lower_closed, True) if a == lo), hi)
     lower = next((a for a, b in run(outer_lo, hi, True, not dom.upper_closed) if b == hi), lo)
     upper, lower = max(upper, hi), min(lower, lo)
