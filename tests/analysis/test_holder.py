@@ -51,7 +51,8 @@ masks = st.builds(lambda cs, low: Laurent.from_coeffs(cs, low),
 @settings(max_examples=25, deadline=None)
 @given(masks, st.integers(2, 3))
 def test_enclosure_is_ordered_and_below_norms(b, m):
-    enc = jsr_enclosure(transition_matrices(b, m), max_word_length=3, max_products=2000)
+    enc = jsr_enclosure(transition_matrices(b, m), max_word_length=3, max_products=2000,
+                        max_programs=20)
     assert not enc.lower > enc.upper
     for L in (1, 2, 3):      # rho <= ||S^L||^(1/L)
         assert not enc.lower > flint.arb(iterated_norm(b, m, L).value) ** (flint.arb(1) / L)

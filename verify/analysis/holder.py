@@ -153,8 +153,13 @@ def _leading_vector(product: flint.fmpq_mat, lam) -> list[sympy.Rational] | None
     return [sympy.Rational(str(_rational(float(c.real.mid()), 10 ** 12))) for c in col]
 
 
+MAX_VERTEX_BITS = 1024     # numerator/denominator size of a polytope vertex coordinate
+MAX_PROGRAMS = 200         # exact linear programs per polytope attempt
+
+
 def invariant_polytope(mats: list[flint.fmpq_mat], words: list[tuple[int, ...]], r: sympy.Rational,
-                       lam: sympy.Rational | None, max_vertices: int = 40) -> bool:
+                       lam: sympy.Rational | None, max_vertices: int = 24,
+                       max_programs: int = None) -> bool:
     """Guglielmi-Protasov: is there a polytope, spanned by the orbit of the leading
     eigenvector of T_word, that every A_k = T_k / r maps into itself?  Then JSR <= r.
 
@@ -172,10 +177,17 @@ def invariant_polytope(mats: list[flint.fmpq_mat], words: list[tuple[int, ...]],
         vertices.append(list(v))
     A = [sympy.Matrix(n, n, lambda i, j, t=t: sympy.Rational(str(t[i, j]))) / r for t in mats]
     queue = [sympy.Matrix(v) for v in vertices]
+    programs = 0
     while queue:
         x = queue.pop(0)
         for Ak in A:
             y = list(Ak * x)
+            # exact arithmetic on growing rationals: give up rather than crawl
+            if any(max(abs(int(c.p)).bit_length(), int(c.q).bit_length()) > MAX_VERTEX_BITS for c in y):
+                return False
+            programs += 1
+            if programs > (MAX_PROGRAMS if max_programs is None else max_programs):
+                return False
             norm = _polytope_norm(vertices, y)
             if norm is not None and norm <= 1:
                 continue
@@ -204,12 +216,12 @@ def _is_power(w, u) -> bool:
     return len(w) % len(u) == 0 and w == u * (len(w) // len(u))
 
 
-def _polytope_bound(mats, word, rho_ball: flint.arb, rho_form, tolerance=1e-13):
+def _polytope_bound(mats, word, rho_ball: flint.arb, rho_form, tolerance=1e-13, max_programs=None):
     """(r, exact): the best proven JSR <= r from an invariant polytope, or (None, False)."""
     words = _tied_words(mats, word, rho_ball)
     lam = sympy.nsimplify(rho_form ** len(word)) if rho_form is not None else None
     single = all(len(w) == 1 for w in words)
-    if lam is not None and lam.is_Rational and single and invariant_polytope(mats, words, lam, lam):
+    if lam is not None and lam.is_Rational and single and invariant_polytope(mats, words, lam, lam, max_programs=max_programs):
         return lam, True
     if lam is not None and lam.is_Rational and not single:
         # JSR(S)^p = JSR(S^p): on the set of products of length p the best word is one matrix
@@ -217,11 +229,11 @@ def _polytope_bound(mats, word, rho_ball: flint.arb, rho_form, tolerance=1e-13):
         all_p = list(_all_words(len(mats), p))
         mats_p = [_product(mats, w) for w in all_p]
         starts = [(all_p.index(w),) for w in words if len(w) == p]
-        if invariant_polytope(mats_p, starts, lam, lam):
+        if invariant_polytope(mats_p, starts, lam, lam, max_programs=max_programs):
             return rho_form, True
     lam_exact = lam if lam is not None and lam.is_Rational and single else None
     r = sympy.Rational(str(_rational(float(rho_ball.upper()) * (1 + tolerance), 10 ** 15)))
-    if invariant_polytope(mats, words, r, lam_exact):
+    if invariant_polytope(mats, words, r, lam_exact, max_programs=max_programs):
         return r, False
     return None, False
 
@@ -238,7 +250,7 @@ def _signed_rational_eigenvalue(product: flint.fmpq_mat, modulus: sympy.Rational
 
 def jsr_enclosure(mats: list[flint.fmpq_mat], max_word_length: int = 6, max_depth: int = 24,
                   max_products: int = 20000, tolerance: float = 1e-12,
-                  prec: int = 128) -> JSREnclosure:
+                  prec: int = 128, max_programs: int | None = None) -> JSREnclosure:
     """Certified [lower, upper] enclosure of the JSR of exact rational matrices."""
     old = flint.ctx.prec
     flint.ctx.prec = prec
@@ -266,7 +278,7 @@ def jsr_enclosure(mats: list[flint.fmpq_mat], max_word_length: int = 6, max_dept
                 exact = lower_form
         if exact is not None:
             return JSREnclosure(lower, lower, word, exact, lower_form, len(mats) ** len(word), True)
-        r, is_exact = _polytope_bound(mats, word, lower, lower_form)
+        r, is_exact = _polytope_bound(mats, word, lower, lower_form, max_programs=max_programs)
         if r is not None:
             upper = lower if is_exact else flint.arb(flint.fmpq(int(r.p), int(r.q)))
             return JSREnclosure(lower, upper, word, lower_form if is_exact else None, lower_form, 0, True)
