@@ -243,7 +243,7 @@ def _signed_rational_eigenvalue(product: flint.fmpq_mat, modulus: sympy.Rational
     x = sympy.Symbol("x")
     cp = sympy.Poly([sympy.Rational(str(c)) for c in reversed(product.charpoly().coeffs())], x)
     for candidate in (modulus, -modulus):
-        if cp.eval(candidate) == 0:
+        if cp(candidate) == 0:      # polynomial evaluation, not Python eval
             return candidate
     return modulus
 
