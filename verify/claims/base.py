@@ -34,6 +34,7 @@ class Kind:
     needs_instance: ClassVar[bool] = True      # all parameters fixed by 'at'
     variables: ClassVar[tuple[str, ...]] = ()  # extra names allowed in stated expressions
     free_parameters_allowed: ClassVar[bool] = False  # the kind itself varies a parameter
+    nonstationary: ClassVar[bool] = False      # about level-dependent masks a^k
 
     def parse(self, reader: ValueReader, claim: Claim, scheme: Scheme | None,
               paper: Paper) -> Any:

@@ -87,6 +87,10 @@ def prepare(paper: Paper) -> list[PreparedClaim]:
         scheme = paper.schemes.get(claim.scheme) if claim.scheme else None
         if kind.needs_scheme and scheme is None:
             raise InputError(claim.where("scheme"), f"a '{claim.kind}' claim needs a scheme")
+        if scheme is not None and kind.needs_scheme and (scheme.level is not None) != kind.nonstationary:
+            raise InputError(claim.where("kind"), f"scheme {scheme.key} is "
+                             + ("non-stationary: use a level-* kind" if scheme.level is not None
+                                else f"stationary: '{claim.kind}' is for non-stationary schemes"))
         if claim.domain and kind.needs_instance:
             raise InputError(claim.where("domain"), f"a '{claim.kind}' claim is about one scheme: "
                              "fix the parameters with 'at' instead of a domain")
@@ -95,7 +99,7 @@ def prepare(paper: Paper) -> list[PreparedClaim]:
             if free and not kind.free_parameters_allowed:
                 raise InputError(claim.where("at"), f"scheme {scheme.key} has parameter(s) "
                                  f"{', '.join(free)}: give their values in 'at'")
-            if not claim.domain and not free:
+            if not claim.domain and not free and scheme.level is None:
                 try:
                     scheme.laurent(claim.at)
                 except ValueError as err:

@@ -17,6 +17,7 @@ from .errors import InputError, Where
 from .expr import (BUILTIN_CONSTANTS, BUILTIN_FUNCTIONS, ExprError, parse_expr_safe,
                    parse_list_safe, parse_printed_decimal)
 from .scheme import (Claim, Domain, Paper, Parameter, Rule, Scheme, bspline_function,
+                     trig_bspline_function,
                      expression_function, lagrange_function)
 
 __all__ = ["load_paper", "exact_value", "parse_domain", "ValueReader", "Z"]
@@ -28,6 +29,8 @@ MAX_FILE_BYTES = 2_000_000
 MAX_ARITY = 1000
 MAX_INDEX = 100_000          # |mask index|, |rule offset|, |power of z|: keeps masks small
 MAX_SPAN = 1000              # last - first index of a mask
+MAX_TRIG_ORDER = 12          # the recurrence doubles its terms with every order
+MAX_WEIGHTS = 200
 
 FLOAT_HINT = ("a float where an exact value is needed: write it as a fraction in a string "
               "(\"1/50\")")
@@ -273,8 +276,13 @@ def _read_functions(reader: ValueReader, symbols) -> dict[str, Callable]:
         if not _IDENT.match(name) or name in RESERVED or name in symbols:
             raise InputError(where, f"function name {name!r} is not allowed (reserved, taken or not an identifier)")
         sub = ValueReader(spec, where, symbols, functions)
-        kind = sub.string("kind", choices={"lagrange", "expression", "bspline"})
-        if kind == "bspline":
+        kind = sub.string("kind", choices={"lagrange", "expression", "bspline", "trig-bspline"})
+        if kind == "trig-bspline":
+            order = sub.integer("order", minimum=1)
+            if order > MAX_TRIG_ORDER:
+                raise InputError(where.at("order"), f"order above {MAX_TRIG_ORDER} is not supported")
+            functions[name] = trig_bspline_function(order)
+        elif kind == "bspline":
             degree = sub.integer("degree", minimum=0)
             if degree > 15:
                 raise InputError(where.at("degree"), "degree above 15 is not supported")
@@ -322,8 +330,12 @@ def _read_scheme(key: str, table, file: str) -> Scheme:
         raise InputError(where.at("arity"), f"arity above {MAX_ARITY} is not supported")
     params = _read_parameters(reader)
     symbols = {p.name: p.symbol for p in params.values()}
+    level = _read_level(reader, symbols)
+    if level is not None:
+        symbols[level.name] = level
     functions = _read_functions(reader, symbols)
-    reader.symbols, reader.functions = symbols, functions
+    weights = _read_weights(reader, symbols, functions, level)
+    reader.symbols, reader.functions = dict(symbols, **weights), functions
     forms = [f for f in ("mask", "symbol", "rules") if reader.has(f)]
     if len(forms) != 1:
         raise InputError(where, "give exactly one of 'mask', 'symbol' or 'rules'"
@@ -349,7 +361,7 @@ def _read_scheme(key: str, table, file: str) -> Scheme:
     if max(mask) - min(mask) > MAX_SPAN:
         raise InputError(where.at(forms[0]), f"the mask spans {max(mask) - min(mask) + 1} indices; "
                          f"at most {MAX_SPAN + 1} are supported")
-    if not params:
+    if not params and level is None:
         for i, c in sorted(mask.items()):
             if not c.is_Rational and not sympy.simplify(c).is_Rational:
                 raise InputError(where.at(forms[0]), f"coefficient a_{i} = {c} is not an exact "
@@ -357,7 +369,36 @@ def _read_scheme(key: str, table, file: str) -> Scheme:
     note = reader.string("note", required=False, default="")
     citation = reader.string("citation", required=False, default="")
     reader.finish()
-    return Scheme(key, name, arity, mask, params, forms[0], file, rules, note, citation)
+    return Scheme(key, name, arity, mask, params, forms[0], file, rules, note, citation,
+                  level=level, weights=weights, functions=functions)
+
+
+def _read_level(reader: ValueReader, symbols) -> sympy.Symbol | None:
+    """The level variable of a non-stationary scheme: masks depend on k = 0, 1, 2, ..."""
+    name = reader.string("level", required=False)
+    if name is None:
+        return None
+    if not _IDENT.match(name) or name in RESERVED or name in symbols:
+        raise InputError(reader.where.at("level"), f"level name {name!r} is not allowed "
+                         "(reserved, a parameter, or not an identifier)")
+    return sympy.Symbol(name, integer=True, nonnegative=True)
+
+
+def _read_weights(reader: ValueReader, symbols, functions, level) -> dict[str, sympy.Expr]:
+    """Named weights (eta0 = "T(...)"): their names may be used in the rules and claims."""
+    table = reader.table_of("weights") or {}
+    if table and level is None and not symbols:
+        raise InputError(reader.where.at("weights"), "named weights need parameters or a level")
+    if len(table) > MAX_WEIGHTS:
+        raise InputError(reader.where.at("weights"), f"more than {MAX_WEIGHTS} weights")
+    weights = {}
+    for name, text in table.items():
+        where = reader.where.at(f"weights.{name}")
+        if not _IDENT.match(name) or name in RESERVED or name in symbols or name in functions:
+            raise InputError(where, f"weight name {name!r} is not allowed (reserved, taken or "
+                             "not an identifier)")
+        weights[name] = exact_value(text, where, dict(symbols, **weights), functions)
+    return weights
 
 
 def _read_rules(reader: ValueReader, arity: int):

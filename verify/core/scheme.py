@@ -20,7 +20,8 @@ from .errors import Where
 from .laurent import Laurent, to_fmpq
 
 __all__ = ["Domain", "Parameter", "Rule", "Scheme", "Claim", "Paper", "lagrange_function",
-           "expression_function", "bspline_function", "bspline_piece"]
+           "expression_function", "bspline_function", "bspline_piece", "trig_bspline_value",
+           "trig_bspline_function"]
 
 
 @dataclass(frozen=True)
@@ -69,7 +70,14 @@ class Scheme:
     rules: tuple[Rule, ...] | None = None
     note: str = ""
     citation: str = ""
+    level: sympy.Symbol | None = None          # non-stationary: the mask depends on level k
+    weights: dict[str, sympy.Expr] = field(default_factory=dict)
+    functions: dict[str, Callable] = field(default_factory=dict, repr=False, compare=False)
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
+
+    @property
+    def is_stationary(self) -> bool:
+        return self.level is None
 
     @property
     def is_parametric(self) -> bool:
@@ -84,6 +92,9 @@ class Scheme:
 
     def laurent(self, values: Mapping[str, sympy.Expr] | None = None) -> Laurent:
         """The exact symbol at the given parameter values (cached)."""
+        if self.level is not None:
+            raise ValueError(f"scheme {self.key} is non-stationary (its mask depends on the level "
+                             f"{self.level}): it has no single symbol; use the level-* claim kinds")
         key = tuple(sorted((k, str(v)) for k, v in (values or {}).items()))
         if key not in self._cache:
             subs = self.substitutions(values)
@@ -189,3 +200,43 @@ def expression_function(name: str, arguments: list[sympy.Symbol], body: sympy.Ex
 
     return f
 
+
+
+def trig_bspline_value(order: int, u: sympy.Rational, mesh: sympy.Expr) -> sympy.Expr:
+    """T_0^order(u * mesh; mesh), the uniform trigonometric B-spline of Koch, Lyche, Neamtu
+    and Schumaker, by its recurrence
+
+        T_0^1(x) = [0 <= x < mesh],
+        T_0^r(x) = (sin(x) T_0^(r-1)(x) + sin(r mesh - x) T_0^(r-1)(x - mesh)) / sin((r-1) mesh),
+
+    at a point that is a rational multiple u of the mesh, which selects the polynomial piece
+    exactly.  The result is a closed form in sin of multiples of the mesh.
+
+    >>> h = sympy.Symbol("h", positive=True)
+    >>> trig_bspline_value(4, sympy.Rational(1, 6), h)
+    sin(h/6)**3/(sin(h)*sin(2*h)*sin(3*h))
+    """
+    if order < 1:
+        raise ValueError(f"the order must be >= 1, got {order}")
+    if order == 1:
+        return sympy.Integer(1) if 0 <= u < 1 else sympy.Integer(0)
+    left = trig_bspline_value(order - 1, u, mesh)
+    right = trig_bspline_value(order - 1, u - 1, mesh)
+    value = (sympy.sin(u * mesh) * left + sympy.sin((order - u) * mesh) * right) / sympy.sin(
+        (order - 1) * mesh)
+    return sympy.factor_terms(value)
+
+
+def trig_bspline_function(order: int) -> Callable:
+    """T(x, mesh): the trigonometric B-spline of the given order; x/mesh must be rational."""
+
+    def T(x, mesh):
+        if mesh.is_zero:
+            raise ValueError("the mesh size must not be zero")
+        u = sympy.nsimplify(sympy.expand_power_exp(sympy.expand(x / mesh)))
+        u = sympy.powsimp(u, force=True)
+        if not u.is_Rational:
+            raise ValueError(f"the point {x} is not a rational multiple of the mesh {mesh}")
+        return trig_bspline_value(order, u, mesh)
+
+    return T

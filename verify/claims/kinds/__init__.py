@@ -1,3 +1,3 @@
 """Claim kinds; importing this package registers them all."""
 from . import (comparison, holder, informal, lagrange, masks, reproduction,  # noqa: F401
-               smoothness, support)
+               nonstationary, smoothness, support)

@@ -88,11 +88,12 @@ class MaskKind(Kind):
         steps = reader.integer("steps", required=False, minimum=1)
         if steps is not None and steps > 8:
             bad(claim, "stated.steps", "L > 8 is beyond the size limit of a stated coefficient list")
+        times = reader.exact("times", required=False, default=sympy.Integer(1), rational=True)
         factor = reader.exact("factor", required=False)
         if factor is not None and not factor.is_Rational:
             bad(claim, "stated.factor", f"expected an exact rational factor, got {factor}")
         return {"order": order, "coefficients": coeffs, "lowest": lowest, "steps": steps,
-                "factor": factor}
+                "factor": factor, "times": times}
 
     def check(self, ctx, stated):
         from ...analysis.norms import iterated_symbol
@@ -102,6 +103,9 @@ class MaskKind(Kind):
             return _no_difference(ctx, order)
         m = ctx.analysis().m
         name = _mask_name(order)
+        if stated.get("times", 1) != 1:
+            base = base * to_fmpq(stated["times"])
+            name = f"({stated['times']}) {name}"
         if steps is None:
             target, label, power = base, name, base
         else:

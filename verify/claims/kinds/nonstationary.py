@@ -1,0 +1,476 @@
+"""Claims about non-stationary schemes with level-dependent weights a^k(alpha).
+
+Statements quantified over alpha in a domain and all levels k >= kmin are decided by
+:class:`verify.analysis.nonstationary.LevelScheme` (exactly when they depend on alpha/m^k
+only; level by level with certified boxes otherwise).  Smoothness is judged by asymptotic
+equivalence with the limit (stationary) scheme (Dyn and Levin 1995), and where that
+argument does not apply the verdict is 'gap' with a numerical regularity estimate beside it.
+"""
+from __future__ import annotations
+
+import flint
+import mpmath
+import sympy
+
+from ...analysis.halfangle import NotReducible, Undecided
+from ...analysis.nonstationary import H, RELATIONS, LevelScheme
+from ...analysis.stationary import StationaryAnalysis
+from ...core.expr import parse_expr_safe, ExprError
+from ...core.loader import Z
+from ...core.scheme import Domain
+from ..base import Kind, bad, fmt, gap, inconclusive, refuted, register, verified
+from ..verdict import Method, Result, Verdict
+
+
+def level_scheme(scheme) -> LevelScheme:
+    if "level-analysis" not in scheme._cache:
+        scheme._cache["level-analysis"] = LevelScheme(scheme)
+    return scheme._cache["level-analysis"]
+
+
+def _symbols(scheme, with_z=False):
+    syms = {p.name: p.symbol for p in scheme.parameters.values()}
+    syms[scheme.level.name] = scheme.level
+    syms.update(scheme.weights)
+    if with_z:
+        syms["z"] = Z
+    return syms
+
+
+def _expr(reader, key, claim, scheme, required=True, with_z=False):
+    text = reader.string(key, required=required)
+    if text is None:
+        return None
+    try:
+        return parse_expr_safe(text, _symbols(scheme, with_z), scheme.functions)
+    except ExprError as err:
+        bad(claim, f"stated.{key}", str(err))
+
+
+def _domain(claim, scheme) -> Domain:
+    name = next(iter(scheme.parameters))
+    if name in claim.domain:
+        return claim.domain[name]
+    if name in claim.at:
+        v = claim.at[name]
+        return Domain(v, v, True, True)
+    return scheme.parameters[name].domain
+
+
+class _LevelKind(Kind):
+    needs_instance = False
+    free_parameters_allowed = True
+    nonstationary = True
+
+    def _where(self, claim, scheme):
+        dom = _domain(claim, scheme)
+        k = scheme.level.name
+        return f"for all {next(iter(scheme.parameters))} in {dom} and {k} >= "
+
+
+@register
+class LevelRelationKind(_LevelKind):
+    name = "level-relation"
+    summary = "lhs REL rhs for all parameter values in a domain and all levels k >= kmin"
+
+    def parse(self, reader, claim, scheme, paper):
+        out = {"lhs": _expr(reader, "lhs", claim, scheme),
+               "relation": reader.string("relation", choices=set(RELATIONS)),
+               "rhs": _expr(reader, "rhs", claim, scheme),
+               "kmin": reader.integer("kmin", required=False, default=0, minimum=0)}
+        out["text"] = f"{reader.raw('lhs')} {out['relation']} {reader.raw('rhs')}"
+        corr = reader.sub("correction", required=False)
+        if corr is not None:
+            out["correction"] = {"lhs": _expr(corr, "lhs", claim, scheme),
+                                 "relation": corr.string("relation", choices=set(RELATIONS)),
+                                 "rhs": _expr(corr, "rhs", claim, scheme),
+                                 "kmin": corr.integer("kmin", required=False, default=0, minimum=0)}
+            out["correction"]["text"] = (f"{corr.raw('lhs')} {out['correction']['relation']} "
+                                         f"{corr.raw('rhs')}")
+            corr.finish()
+        return out
+
+    def check(self, ctx, stated):
+        ls = level_scheme(ctx.scheme)
+        dom = _domain(ctx.claim, ctx.scheme)
+        d = ls.decide(stated["lhs"], stated["relation"], stated["rhs"], dom, stated["kmin"])
+        text = stated["text"]
+        derived = {"statement": text, "region_of_failure": d.region}
+        scope = self._where(ctx.claim, ctx.scheme) + str(stated["kmin"])
+        method = Method.EXACT if d.method == "exact" else (
+            Method.CERTIFIED if d.method == "certified-interval" else Method.NONE)
+        if d.status == "holds":
+            return verified(derived, [f"{text} {scope}"] + d.evidence, method)
+        if d.status == "undecided":
+            return inconclusive(derived, d.evidence + ["raise: nothing to raise for k beyond the "
+                                                       "box levels; an asymptotic argument is needed"])
+        correction = None
+        if "correction" in stated:
+            c = stated["correction"]
+            dc = ls.decide(c["lhs"], c["relation"], c["rhs"], dom, c["kmin"])
+            ctext = f"{c['text']} (k >= {c['kmin']})"
+            correction = (f"{ctext}: " + ("verified" if dc.status == "holds" else
+                                          f"the suggested correction also {dc.status}"))
+            d.evidence.append("suggested correction " + correction + "; " + "; ".join(dc.evidence[-2:]))
+        return refuted(derived, d.evidence, correction or "the statement fails where stated", method)
+
+
+def _rate_text(r, name):
+    return r.describe(name) + " (h = alpha/3^k)"
+
+
+@register
+class LevelLimitKind(_LevelKind):
+    name = "level-limit"
+    summary = "lim_{k->oo} of a level-k expression, optionally with the rate |f - L| <= K m^(-p k)"
+
+    def parse(self, reader, claim, scheme, paper):
+        return {"of": _expr(reader, "of", claim, scheme),
+                "limit": reader.exact("limit", rational=True),
+                "order": reader.integer("order", required=False, minimum=1)}
+
+    def check(self, ctx, stated):
+        ls = level_scheme(ctx.scheme)
+        dom = _domain(ctx.claim, ctx.scheme)
+        f = ls.to_h(stated["of"])
+        if not ls.is_h_only(f):
+            return inconclusive({}, [f"{stated['of']} does not depend on alpha/3^k alone"])
+        r = ls.rate(f, dom)
+        limit = sympy.Rational(str(r.limit))
+        derived = {"limit": str(limit), "order": r.order,
+                   "coefficient": str(r.coefficient) if r.coefficient is not None else None}
+        ev = [_rate_text(r, str(stated["of"])) + ": exact (half-angle rational function at t = 0)"]
+        if limit != stated["limit"]:
+            return refuted(derived, ev, f"the limit is {limit}")
+        if stated["order"] is not None:
+            ev.append("for fixed alpha, h^v = alpha^v 3^(-v k): |f - L| <= K 3^(-v k) with K "
+                      "independent of k (f is continuous on 0 <= h <= alpha)")
+            if r.order is not None and r.order < stated["order"]:
+                return refuted(derived, ev, f"the rate is 3^(-{r.order} k), not 3^(-{stated['order']} k)")
+        return verified(derived, ev)
+
+
+@register
+class LevelSeriesKind(_LevelKind):
+    name = "level-series"
+    summary = "convergence of sum_k m^(n k) |f_k - L| or sum_k m^(n k) ||S_{a^k} - S_a||"
+
+    def parse(self, reader, claim, scheme, paper):
+        out = {"weight": reader.integer("weight", minimum=0),
+               "converges": reader.boolean("converges"),
+               "of": _expr(reader, "of", claim, scheme, required=False),
+               "symbol": _expr(reader, "symbol", claim, scheme, required=False, with_z=True),
+               "limit_symbol": reader.exact("limit_symbol", required=False, symbols={"z": Z})}
+        if (out["of"] is None) == (out["symbol"] is None and not reader.has("norm")):
+            pass
+        out["norm"] = reader.boolean("norm", required=False, default=False)
+        if out["of"] is None and not out["norm"]:
+            bad(claim, "stated", "give 'of' (an expression) or norm = true (||S_{a^k} - S_a||)")
+        return out
+
+    def check(self, ctx, stated):
+        ls = level_scheme(ctx.scheme)
+        dom = _domain(ctx.claim, ctx.scheme)
+        n, m = stated["weight"], ls.m
+        if stated["of"] is not None:
+            f = ls.to_h(stated["of"])
+            r = ls.rate(f, dom)
+            if r.limit != 0:
+                v, lead = 0, abs(r.limit)
+            else:
+                v, lead = r.order, (abs(r.coefficient) if r.coefficient is not None else 0)
+            what = f"|{stated['of']}|"
+            ev = [_rate_text(r, str(stated["of"]))]
+        else:
+            v, lead, what, ev = self._norm_order(ctx, ls, dom, stated)
+        derived = {"order": v, "leading": str(lead)}
+        if v is None:
+            converges = True
+            ev.append(f"{what} vanishes identically")
+        else:
+            converges = v > n
+            ev.append(f"{what} = ({lead}) alpha^{v} {m}^(-{v} k) (1 + o(1)) for fixed alpha, so "
+                      f"the terms {m}^({n} k) {what} behave like ({lead}) alpha^{v} {m}^({n - v} k): "
+                      + ("a convergent geometric series" if converges else
+                         "they do not tend to 0 (the series diverges)" if lead != 0 else ""))
+        if converges == stated["converges"]:
+            return verified(derived, ev)
+        return refuted(derived, ev, "the series " + ("converges" if converges else
+                                                      "diverges: the terms do not tend to 0"))
+
+    def _norm_order(self, ctx, ls, dom, stated):
+        if stated["symbol"] is None:
+            v, lead, bad_rate = ls.difference_order(dom)
+            if bad_rate is not None:
+                return 0, abs(bad_rate.limit), "||S_{a^k} - S_a||", ["a coefficient does not converge"]
+            return v, lead, "||S_{a^k} - S_a||", [f"a = lim a^k = {ls.limit_mask(dom)}"]
+        from ...core.loader import laurent_terms
+        from ...core.errors import Where
+        terms = laurent_terms(sympy.expand(stated["symbol"]), Where(ctx.claim.file))
+        target = {}
+        if stated["limit_symbol"] is not None:
+            target = laurent_terms(sympy.expand(stated["limit_symbol"]), Where(ctx.claim.file))
+        orders, per_residue = [], {}
+        for i in sorted(set(terms) | set(target)):
+            f = ls.to_h(terms.get(i, 0) - target.get(i, 0))
+            r = ls.rate(f, dom)
+            if r.limit != 0:
+                return 0, abs(r.limit), "||S_{c^k} - S_c||", [f"coefficient {i} does not converge to the target"]
+            if r.order is not None:
+                orders.append((r.order, i, r.coefficient))
+        if not orders:
+            return None, 0, "||S_{c^k} - S_c||", []
+        v = min(o for o, _, _ in orders)
+        for o, i, c in orders:
+            if o == v:
+                per_residue[i % ls.m] = per_residue.get(i % ls.m, flint.fmpq(0)) + abs(c)
+        return v, max(per_residue.values()), "||S_{c^k} - S_c||", []
+
+
+@register
+class LevelSymbolKind(_LevelKind):
+    name = "level-symbol"
+    summary = "an identity of level-k symbols: a^k(z) (or a stated symbol) = factor(z) * quotient(z)"
+
+    def parse(self, reader, claim, scheme, paper):
+        return {"symbol": _expr(reader, "symbol", claim, scheme, required=False, with_z=True),
+                "factor": reader.exact("factor", required=False, default=sympy.Integer(1),
+                                       symbols={"z": Z}),
+                "quotient": _expr(reader, "quotient", claim, scheme, with_z=True)}
+
+    def check(self, ctx, stated):
+        from ...core.errors import Where
+        from ...core.loader import laurent_terms
+        ls = level_scheme(ctx.scheme)
+        dom = _domain(ctx.claim, ctx.scheme)
+        left = (stated["symbol"] if stated["symbol"] is not None
+                else sympy.Add(*[c * Z ** i for i, c in ctx.scheme.mask.items()]))
+        right = sympy.expand(stated["factor"] * stated["quotient"])
+        terms = laurent_terms(sympy.expand(left - right), Where(ctx.claim.file))
+        wrong = []
+        for i in sorted(terms):
+            f = ls.to_h(terms[i])
+            d = ls.decide(f, "=", sympy.Integer(0), dom)
+            if d.status != "holds":
+                r = ls.rate(f, dom) if ls.is_h_only(f) else None
+                wrong.append(f"z^{i}: the difference {sympy.simplify(terms[i]) if len(str(terms[i])) < 120 else '...'}"
+                             + (f" = {r.limit} + ({r.coefficient}) h^{r.order} + ..." if r else "")
+                             + " is not identically 0")
+        derived = {"differing_coefficients": len(wrong)}
+        name = "the stated symbol" if stated["symbol"] is not None else "a^k(z)"
+        ev = [f"{name} - ({stated['factor']}) * quotient, coefficient by coefficient as exact "
+              "functions of h = alpha/3^k"]
+        if not wrong:
+            return verified(derived, ev + ["every coefficient vanishes identically"])
+        return refuted(derived, ev + wrong, "the identity does not hold for any level exactly; "
+                       "see the differing coefficients")
+
+
+@register
+class LevelFactorKind(_LevelKind):
+    name = "level-factor"
+    summary = "whether (1 + z + ... + z^(m-1)) divides a^k(z) at every level"
+
+    def parse(self, reader, claim, scheme, paper):
+        return {"divides": reader.boolean("divides")}
+
+    def check(self, ctx, stated):
+        ls = level_scheme(ctx.scheme)
+        dom = _domain(ctx.claim, ctx.scheme)
+        same, sums = ls.divisible_by_smoothing_factor(dom)
+        ev = ["sigma(z) = 1 + ... + z^(m-1) divides a^k(z) iff the m sub-mask sums coincide"]
+        rates = [ls.rate(s, dom) for s in sums]
+        ev += [f"residue {r}: " + _rate_text(rt, f"sum_i a^k_({ls.m}i+{r})") for r, rt in enumerate(rates)]
+        if not same:
+            d = ls.decide(sums[0], "=", sums[1] if len(sums) > 1 else sums[0], dom)
+            ev += d.evidence[-2:]
+        derived = {"divides": same}
+        if same == stated["divides"]:
+            return verified(derived, ev)
+        return refuted(derived, ev, "sigma(z) " + ("divides" if same else "does not divide")
+                       + " a^k(z) for any level exactly" if not same else "")
+
+
+@register
+class LevelSmoothnessKind(_LevelKind):
+    name = "level-smoothness"
+    summary = "C^n of a non-stationary scheme by asymptotic equivalence with its limit scheme"
+
+    def parse(self, reader, claim, scheme, paper):
+        return {"class": reader.integer("class", minimum=0),
+                "evidence_at": reader.exact("evidence_at", required=False),
+                "evidence_levels": reader.integer("evidence_levels", required=False, default=6,
+                                                  minimum=2)}
+
+    def check(self, ctx, stated):
+        ls = level_scheme(ctx.scheme)
+        dom = _domain(ctx.claim, ctx.scheme)
+        n = stated["class"]
+        limit = ls.limit_mask(dom)
+        an = StationaryAnalysis(limit, ls.m, ctx.budget)
+        cls = an.smoothness.certified_class
+        v, lead, _ = ls.difference_order(dom)
+        same, _ = ls.divisible_by_smoothing_factor(dom)
+        ev = [f"limit scheme a = lim a^k = {limit}: certified C^{cls}",
+              f"||S_{{a^k}} - S_a|| = Theta(h^{v}) = Theta(3^(-{v} k)) for fixed alpha",
+              "sigma(z) divides a^k(z) at every level: " + ("yes" if same else "no")]
+        derived = {"limit_class": cls, "difference_order": v, "factor_every_level": same}
+        if n == 0 and v is not None and v >= 1 and cls is not None and cls >= 0:
+            ev.append("Dyn-Levin (1995): a scheme asymptotically equivalent (sum ||S_{a^k} - S_a|| "
+                      "< oo) to a convergent stationary scheme converges")
+            return verified(derived, ev)
+        reasons = []
+        if not same:
+            reasons.append("the divided-difference argument needs sigma(z)^n | a^k(z) at every level, "
+                           "which fails already for n = 1")
+        if v is not None and v <= n:
+            reasons.append(f"sum_k 3^({n}k) ||S_{{a^k}} - S_a|| diverges (order {v} <= {n})")
+        if cls is not None and cls < n:
+            reasons.append(f"the limit scheme is only certified C^{cls}")
+        ev += reasons or ["no sufficient condition applies"]
+        at = stated["evidence_at"]
+        if at is not None:
+            estimates = regularity_estimate(ls, at, stated["evidence_levels"])
+            ev.append(f"numerical evidence (mpmath, alpha = {at}, delta data): Hoelder estimates "
+                      "log_3(max|D^5 p^k| / max|D^5 p^(k+1)|) by level: "
+                      + ", ".join(f"{e:.3f}" for e in estimates))
+            derived["numerical_holder_estimates"] = [f"{e:.4f}" for e in estimates]
+        return gap(derived, ev, "the proof does not establish C^%d; convergence follows from "
+                   "asymptotic equivalence" % n)
+
+
+def regularity_estimate(ls: LevelScheme, alpha, levels: int, order: int = 5):
+    """Numerical Hoelder estimates from the decay of order-th differences (evidence only)."""
+    from ...analysis.arbeval import arb_value
+    from ...analysis.halfangle import _precision
+    mpmath.mp.dps = 40
+    p = {0: mpmath.mpf(1)}
+    maxima = []
+    for k in range(levels):
+        mask = {}
+        with _precision(160):
+            h = arb_value(alpha, {}) / ls.m ** k
+            for i, c in ls.mask_h.items():
+                mask[i] = mpmath.mpf(arb_value(c, {H: h}).mid().str(45, radius=False))
+        q = {}
+        for j, pj in p.items():
+            for i, w in mask.items():
+                q[3 * j + i] = q.get(3 * j + i, 0) + w * pj
+        p = q
+        lo, hi = min(p), max(p)
+        seq = [p.get(i, 0) for i in range(lo - order, hi + order + 1)]
+        for _ in range(order):
+            seq = [b - a_ for a_, b in zip(seq, seq[1:])]
+        maxima.append(max(abs(x) for x in seq))
+    return [float(mpmath.log(maxima[i] / maxima[i + 1], 3)) for i in range(len(maxima) - 1)]
+
+
+def _support_indices(ls, dom):
+    """Indices whose weight is nonzero for every level and every parameter in the domain."""
+    out = []
+    for i, c in sorted(ls.mask_h.items()):
+        d = ls.decide(c, "!=", sympy.Integer(0), dom)
+        if d.status != "holds":
+            return None, i
+        out.append(i)
+    return out, None
+
+
+@register
+class LevelSupportKind(_LevelKind):
+    name = "nonstationary-support"
+    summary = "support of the basic limit function of a non-stationary scheme (mask support fixed)"
+
+    def parse(self, reader, claim, scheme, paper):
+        return {"lower": reader.exact("lower", rational=True),
+                "upper": reader.exact("upper", rational=True)}
+
+    def check(self, ctx, stated):
+        ls = level_scheme(ctx.scheme)
+        dom = _domain(ctx.claim, ctx.scheme)
+        idx, failing = _support_indices(ls, dom)
+        if idx is None:
+            return inconclusive({}, [f"weight a_{failing}^k could not be certified nonzero"])
+        lo, hi = sympy.Rational(min(idx), ls.m - 1), sympy.Rational(max(idx), ls.m - 1)
+        derived = {"mask_support": [min(idx), max(idx)], "lower": str(lo), "upper": str(hi)}
+        ev = [f"every weight a_i^k, {min(idx)} <= i <= {max(idx)}, is certified nonzero for all k",
+              f"the basic limit function is supported on [{min(idx)}/(m-1), {max(idx)}/(m-1)] = "
+              f"[{lo}, {hi}] (natural parametrisation: level-k data at i/m^k)"]
+        if (lo, hi) == (stated["lower"], stated["upper"]):
+            return verified(derived, ev)
+        extra = (" (the stated interval is the support of the mask)"
+                 if (stated["lower"], stated["upper"]) == (min(idx), max(idx)) else "")
+        return refuted(derived, ev + [f"stated [{stated['lower']}, {stated['upper']}]{extra}"],
+                       f"the support is [{lo}, {hi}]")
+
+
+@register
+class LevelSymmetryKind(_LevelKind):
+    name = "level-symmetry"
+    summary = "symmetry of the basic limit function: a_i^k = a_{c-i}^k at every level"
+
+    def parse(self, reader, claim, scheme, paper):
+        return {"center": reader.exact("center", rational=True)}
+
+    def check(self, ctx, stated):
+        ls = level_scheme(ctx.scheme)
+        dom = _domain(ctx.claim, ctx.scheme)
+        c = min(ls.mask_h) + max(ls.mask_h)
+        bad_pairs = [i for i in ls.mask_h
+                     if ls.decide(ls.mask_h[i], "=", ls.mask_h.get(c - i, sympy.Integer(0)), dom).status != "holds"]
+        if bad_pairs:
+            return refuted({"symmetric_mask": False}, [f"a_{i}^k != a_{c - i}^k for some k" for i in bad_pairs],
+                           "the mask is not symmetric")
+        center = sympy.Rational(c, 2 * (ls.m - 1))
+        derived = {"mask_center": str(sympy.Rational(c, 2)), "center": str(center)}
+        ev = [f"a_i^k = a_({c}-i)^k identically for every i and every level (exact)",
+              f"so phi(x) = sum_i a_i phi(m x - i) is symmetric about c/(2(m-1)) = {center} in the "
+              "natural parametrisation F(i/3^n) = p_i^n that the proof uses"]
+        if center == stated["center"]:
+            return verified(derived, ev)
+        return refuted(derived, ev, f"the basic limit function is symmetric about x = {center}")
+
+
+@register
+class MatrixKind(Kind):
+    name = "matrix"
+    summary = "stated matrices: their construction from coefficients, spectral radius and infinity norm"
+    needs_scheme = False
+    needs_instance = False
+
+    def parse(self, reader, claim, scheme, paper):
+        raw = reader.raw("matrices")
+        if not isinstance(raw, list) or not raw:
+            bad(claim, "stated.matrices", "expected a list of matrices (lists of rows)")
+        mats = []
+        for n, rows in enumerate(raw):
+            if not isinstance(rows, list) or not rows or not all(isinstance(r, list) for r in rows) \
+                    or len({len(r) for r in rows}) != 1 or len(rows) != len(rows[0]) or len(rows) > 12:
+                bad(claim, f"stated.matrices[{n}]", "expected a square matrix of at most 12 rows")
+            sub = type(reader)({"r": [x for r in rows for x in r]}, claim.where(f"stated.matrices[{n}]"))
+            flat = sub.exact_list("r", rational=True)
+            size = len(rows)
+            mats.append(sympy.Matrix(size, size, flat))
+        return {"matrices": mats,
+                "spectral_radius": reader.exact("spectral_radius", required=False, rational=True),
+                "norm": reader.exact("norm", required=False, rational=True)}
+
+    def check(self, ctx, stated):
+        radii, norms, ev = [], [], []
+        for n, M in enumerate(stated["matrices"]):
+            eig = M.eigenvals()
+            rho = max(sympy.Abs(e) for e in eig)
+            norm = max(sum(abs(x) for x in M.row(i)) for i in range(M.rows))
+            radii.append(sympy.nsimplify(rho))
+            norms.append(norm)
+            ev.append(f"A_{n}: eigenvalues {', '.join(str(e) for e in sorted(eig, key=lambda e: sympy.N(e)))}"
+                      f"; spectral radius {rho}; ||A_{n}||_inf = {norm} (exact)")
+        derived = {"spectral_radii": [str(r) for r in radii], "norm": str(max(norms))}
+        wrong = []
+        if stated["spectral_radius"] is not None and any(r != stated["spectral_radius"] for r in radii):
+            wrong.append(f"the spectral radii are {', '.join(map(str, radii))}, not {stated['spectral_radius']}")
+        if stated["norm"] is not None and max(norms) != stated["norm"]:
+            wrong.append(f"max ||A_i||_inf = {max(norms)}, not {stated['norm']}")
+        if not wrong:
+            return verified(derived, ev)
+        return refuted(derived, ev + wrong, "; ".join(wrong))
