@@ -532,3 +532,66 @@ def test_resource_limits_on_schemes(tmp_path, schemes, prefix, fragment):
 def test_values_compared_with_rationals_must_be_rational(tmp_path, kind, stated, field):
     message = error_of(tmp_path, paper(claims=claim(kind=kind, stated=stated)), stage="prepare")
     assert message.startswith(f"x.toml: claim c1: field '{field}': "), message
+
+
+# ----------------------------------------------------------------------------- non-stationary
+LEVEL_SCHEME = '''
+[schemes.t]
+arity = 3
+level = "{level}"
+[schemes.t.parameters.alpha]
+domain = "(0, pi/3)"
+[schemes.t.functions.T]
+kind = "trig-bspline"
+order = {order}
+[schemes.t.weights]
+w0 = "{weight}"
+[[schemes.t.rules]]
+residue = 0
+offsets = [0]
+weights = ["w0"]
+[[schemes.t.rules]]
+residue = 1
+offsets = [0]
+weights = ["w0"]
+[[schemes.t.rules]]
+residue = 2
+offsets = [0]
+weights = ["w0"]
+'''
+
+
+def level_file(level="k", order=4, weight="T(alpha/(2*3^k), alpha/3^k)"):
+    return PAPER + LEVEL_SCHEME.format(level=level, order=order, weight=weight)
+
+
+def test_level_scheme_loads(tmp_path):
+    paper = load_paper(write(tmp_path, level_file()))
+    assert paper.schemes["t"].level is not None and "w0" in paper.schemes["t"].weights
+
+
+@pytest.mark.parametrize("level", ["z", "alpha", "pi", "1k"])
+def test_bad_level_name(tmp_path, level):
+    assert "level" in error_of(tmp_path, level_file(level=level))
+
+
+def test_trig_bspline_order_limit(tmp_path):
+    assert "order" in error_of(tmp_path, level_file(order=40))
+
+
+def test_trig_bspline_point_must_be_rational_multiple_of_mesh(tmp_path):
+    message = error_of(tmp_path, level_file(weight="T(alpha^2, alpha/3^k)"))
+    assert "rational multiple" in message
+
+
+def test_stationary_kind_on_level_scheme_is_rejected(tmp_path):
+    text = level_file() + '''
+[[claims]]
+id = "c"
+kind = "smoothness"
+scheme = "t"
+location = "x"
+quote = "x"
+stated = { class = 1 }
+'''
+    assert "non-stationary" in error_of(tmp_path, text, stage="prepare")
