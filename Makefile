@@ -19,7 +19,7 @@ test: install
 
 verify: install
 	$(PY) -m verify check schemes --json reports/verdicts.json --html reports/index.html \
-	    --baseline baseline/verdicts.json
+	    --junit reports/junit.xml --baseline baseline/verdicts.json
 
 baseline: install
 	$(PY) -m verify check schemes --quiet --baseline baseline/verdicts.json --update-baseline
@@ -30,4 +30,4 @@ bench: install
 	$(PY) benchmarks/bench_families.py
 
 clean:
-	rm -rf $(VENV) reports/verdicts.json reports/index.html .pytest_cache
+	rm -rf $(VENV) reports/verdicts.json reports/index.html reports/junit.xml .pytest_cache

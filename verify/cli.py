@@ -50,6 +50,9 @@ def build_parser() -> argparse.ArgumentParser:
                        help="scheme files or directories (default: schemes/)")
     check.add_argument("--json", metavar="FILE", help="write the verdicts as JSON")
     check.add_argument("--html", metavar="FILE", help="write an HTML summary")
+    check.add_argument("--junit", metavar="FILE",
+                       help="write JUnit XML: a claim whose verdict differs from --baseline "
+                            "is a failure; without a baseline nothing fails")
     check.add_argument("--baseline", metavar="FILE",
                        help="compare verdicts with this baseline; exit 1 and print the "
                             "difference when they differ")
@@ -57,7 +60,7 @@ def build_parser() -> argparse.ArgumentParser:
                        help="write the current verdicts to --baseline instead of comparing")
     check.add_argument("--strict", action="store_true",
                        help="exit 1 when any claim is not verified")
-    check.add_argument("--quiet", action="store_true", help="no per-claim progress lines")
+    check.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
     check.add_argument("--no-timing", action="store_true",
                        help="leave 'seconds' out of the JSON (byte-identical reruns)")
     check.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks")
@@ -106,13 +109,15 @@ def _scheme_files(paths) -> list[Path]:
     return files
 
 
-def _progress(quiet):
+def _progress(quiet, paper, done, total):
+    """One stderr line per claim, numbered over the whole run (done = claims before this paper)."""
     if quiet:
         return None
+    width = len(str(total))
 
-    def report(n, total, claim, result, seconds):
-        print(f"  [{n:>3}/{total}] {claim.id:<32} {result.verdict.value:<12} ({seconds:.2f} s)",
-              file=sys.stderr, flush=True)
+    def report(n, _, claim, result, seconds):
+        print(f"  [{done + n:>{width}}/{total}] {paper.id} {claim.id:<32} "
+              f"{result.verdict.value:<12} ({seconds:.2f} s)", file=sys.stderr, flush=True)
     return report
 
 
@@ -125,10 +130,23 @@ def _compare_baseline(current: dict[str, str], baseline: dict[str, str]) -> list
     return lines
 
 
+def _read_baseline(path: Path) -> dict[str, str]:
+    from .core.errors import InputError, Where
+    try:
+        baseline = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError(Where(str(path)), "baseline file not found "
+                         "(create it with --update-baseline)") from None
+    except json.JSONDecodeError as err:
+        raise InputError(Where(str(path)), f"malformed JSON: {err}") from None
+    if not isinstance(baseline, dict) or not all(isinstance(v, str) for v in baseline.values()):
+        raise InputError(Where(str(path)), "a baseline maps 'paper-id/claim-id' to a verdict")
+    return baseline
+
+
 def cmd_check(args) -> int:
     from .claims.engine import audit
     from .core.loader import load_paper
-    from .render.html import summary_html
     from .render.json_out import document, dumps, verdict_map
 
     budget = _budget(args)
@@ -137,11 +155,16 @@ def cmd_check(args) -> int:
     from .claims.engine import prepare
     for p in papers:
         prepare(p)
-    audits = []
+    baseline = None
+    if args.baseline and not args.update_baseline:       # a bad baseline is bad input: before any work
+        baseline = _read_baseline(Path(args.baseline))
+    audits, done, total = [], 0, sum(len(p.claims) for p in papers)
     for paper in papers:
         if not args.quiet:
             print(f"{paper.file}: {len(paper.claims)} claims", file=sys.stderr, flush=True)
-        audits.append(audit(paper, budget, _progress(args.quiet), debug=args.debug))
+        audits.append(audit(paper, budget, _progress(args.quiet, paper, done, total),
+                            debug=args.debug))
+        done += len(paper.claims)
     doc = document(audits, budget, timing=not args.no_timing)
     counts = doc["summary"]["verdicts"]
     print(f"{doc['summary']['claims']} claims: "
@@ -149,7 +172,12 @@ def cmd_check(args) -> int:
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(dumps(doc), encoding="utf-8")
+    if args.junit:
+        from .render.junit import junit_xml
+        Path(args.junit).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.junit).write_text(junit_xml(doc, baseline), encoding="utf-8")
     if args.html:
+        from .render.html import summary_html
         Path(args.html).parent.mkdir(parents=True, exist_ok=True)
         Path(args.html).write_text(summary_html(doc), encoding="utf-8")
     status = EXIT_OK
@@ -161,14 +189,6 @@ def cmd_check(args) -> int:
             path.write_text(json.dumps(current, indent=2, sort_keys=True) + "\n", encoding="utf-8")
             print(f"baseline written: {path} ({len(current)} verdicts)")
         else:
-            from .core.errors import InputError, Where
-            try:
-                baseline = json.loads(path.read_text(encoding="utf-8"))
-            except FileNotFoundError:
-                raise InputError(Where(str(path)), "baseline file not found "
-                                 "(create it with --update-baseline)") from None
-            except json.JSONDecodeError as err:
-                raise InputError(Where(str(path)), f"malformed JSON: {err}") from None
             diff = _compare_baseline(current, baseline)
             if diff:
                 print("verdicts differ from the baseline " + str(path) + ":")

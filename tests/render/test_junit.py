@@ -1,0 +1,93 @@
+"""JUnit XML: read back with an XML parser; failures exactly where the baseline gate fails."""
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from verify.analysis.stationary import Budget
+from verify.claims.engine import audit
+from verify.cli import main
+from verify.core.loader import load_paper
+from verify.render.json_out import document, verdict_map
+from verify.render.junit import junit_xml
+
+HERE = Path(__file__).parent
+OTHER = {"verified": "refuted", "refuted": "verified"}
+
+
+@pytest.fixture(scope="module")
+def doc():
+    return document([audit(load_paper(HERE / "fixture.toml"))], Budget(), timing=False)
+
+
+def cases(xml):
+    return ET.fromstring(xml).iter("testcase")
+
+
+def test_one_testcase_per_claim_named_by_paper_and_claim(doc):
+    root = ET.fromstring(junit_xml(doc))
+    assert root.tag == "testsuites"
+    found = [(c.get("classname"), c.get("name")) for c in root.iter("testcase")]
+    assert found == [(doc["papers"][0]["id"], c["id"]) for c in doc["papers"][0]["claims"]]
+    assert root.get("tests") == str(len(found))
+
+
+def test_without_baseline_nothing_fails_and_findings_are_reported(doc):
+    xml = junit_xml(doc)
+    root = ET.fromstring(xml)
+    assert root.find(".//failure") is None and root.get("failures") == "0"
+    claims = {c["id"]: c for c in doc["papers"][0]["claims"]}
+    for case in cases(xml):
+        c = claims[case.get("name")]
+        props = {p.get("name"): p.get("value") for p in case.find("properties")}
+        assert props["verdict"] == c["verdict"] and props["method"] == c["method"]
+        out = case.find("system-out")
+        if c["verdict"] == "verified":
+            assert out is None
+        else:                      # the derivation is there, step by step
+            assert all(line in out.text for line in c["evidence"])
+
+
+def test_a_changed_verdict_is_a_failure_carrying_the_derivation(doc):
+    baseline = verdict_map(doc)
+    changed = next(iter(baseline))
+    baseline[changed] = OTHER.get(baseline[changed], "verified")
+    root = ET.fromstring(junit_xml(doc, baseline))
+    failures = [(c.get("classname") + "/" + c.get("name"), c.find("failure"))
+                for c in root.iter("testcase") if c.find("failure") is not None]
+    assert [key for key, _ in failures] == [changed]
+    claim = next(c for c in doc["papers"][0]["claims"] if c["id"] == changed.split("/")[1])
+    message, body = failures[0][1].get("message"), failures[0][1].text
+    assert f"baseline {baseline[changed]}" in message and f"now {claim['verdict']}" in message
+    assert all(line in body for line in claim["evidence"])
+    assert root.get("failures") == "1"
+
+
+def test_matching_baseline_has_no_failure_and_gone_claims_fail(doc):
+    baseline = verdict_map(doc)
+    assert ET.fromstring(junit_xml(doc, baseline)).find(".//failure") is None
+    baseline["fixture/removed-claim"] = "verified"
+    root = ET.fromstring(junit_xml(doc, baseline))
+    failing = [c.get("name") for c in root.iter("testcase") if c.find("failure") is not None]
+    assert failing == ["removed-claim"]
+
+
+def test_text_that_xml_cannot_carry_is_replaced(doc):
+    import copy
+    d = copy.deepcopy(doc)
+    d["papers"][0]["claims"][0]["verdict"] = "gap"
+    d["papers"][0]["claims"][0]["evidence"] = ["bad \x01 char <&>"]
+    case = next(cases(junit_xml(d)))
+    assert "bad ? char <&>" in case.find("system-out").text
+
+
+def test_cli_writes_junit_beside_the_gate(tmp_path, capsys):
+    baseline = tmp_path / "b.json"
+    assert main(["check", "--quiet", str(HERE / "fixture.toml"), "--baseline", str(baseline),
+                 "--update-baseline"]) == 0
+    out = tmp_path / "out" / "junit.xml"
+    assert main(["check", "--quiet", str(HERE / "fixture.toml"), "--baseline", str(baseline),
+                 "--junit", str(out)]) == 0
+    root = ET.parse(out).getroot()
+    assert root.get("failures") == "0" and int(root.get("tests")) > 0
+    assert all(c.get("time") is not None for c in root.iter("testcase"))
