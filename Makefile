@@ -30,4 +30,4 @@ bench: install
 	$(PY) benchmarks/bench_families.py
 
 clean:
-	rm -rf $(VENV) reports/verdicts.json reports/index.html reports/junit.xml .pytest_cache
+	rm -rf $(VENV) reports .pytest_cache

@@ -49,7 +49,9 @@ def build_parser() -> argparse.ArgumentParser:
     check.add_argument("paths", nargs="*", default=["schemes"], metavar="PATH",
                        help="scheme files or directories (default: schemes/)")
     check.add_argument("--json", metavar="FILE", help="write the verdicts as JSON")
-    check.add_argument("--html", metavar="FILE", help="write an HTML summary")
+    check.add_argument("--html", metavar="FILE",
+                       help="write the HTML index to FILE and one report per paper beside it "
+                            "(<paper-id>.html)")
     check.add_argument("--junit", metavar="FILE",
                        help="write JUnit XML: a claim whose verdict differs from --baseline "
                             "is a failure; without a baseline nothing fails")
@@ -177,9 +179,10 @@ def cmd_check(args) -> int:
         Path(args.junit).parent.mkdir(parents=True, exist_ok=True)
         Path(args.junit).write_text(junit_xml(doc, baseline), encoding="utf-8")
     if args.html:
-        from .render.html import summary_html
-        Path(args.html).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.html).write_text(summary_html(doc), encoding="utf-8")
+        from .render.reports import write_reports
+        log = None if args.quiet else (lambda line: print(line, file=sys.stderr, flush=True))
+        for line in write_reports(doc, audits, html_index=args.html, log=log):
+            print(f"subdivision-verify: {line}", file=sys.stderr)
     status = EXIT_OK
     if args.baseline:
         current = verdict_map(doc)

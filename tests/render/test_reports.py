@@ -1,18 +1,31 @@
-"""Golden tests of the rendered outputs (regenerate with ``pytest --update-golden``)."""
+"""Rendered reports: golden files (regenerate with ``pytest --update-golden``), escaping,
+determinism, and the HTML structure that readers and filters rely on."""
+import re
+from html.parser import HTMLParser
 from pathlib import Path
+
+import pytest
 
 from verify.analysis.stationary import Budget
 from verify.claims.engine import audit
+from verify.cli import main
 from verify.core.loader import load_paper
-from verify.render.html import summary_html
+from verify.render.graph import dependencies
+from verify.render.html import index_html, paper_html, report_name
 from verify.render.json_out import document, dumps
 
 HERE = Path(__file__).parent
 
 
+def fixture_doc():
+    return document([audit(load_paper(HERE / "fixture.toml"))], Budget(), timing=False)
+
+
 def rendered():
-    doc = document([audit(load_paper(HERE / "fixture.toml"))], Budget(), timing=False)
-    return {"verdicts.json": dumps(doc), "summary.html": summary_html(doc)}
+    doc = fixture_doc()
+    paper = doc["papers"][0]
+    return {"verdicts.json": dumps(doc), "index.html": index_html(doc),
+            "fixture.html": paper_html(paper, doc["tool"])}
 
 
 def test_golden_files(update_golden):
@@ -24,8 +37,122 @@ def test_golden_files(update_golden):
 
 
 def test_html_escapes_quotes():
-    assert "&lt;sic&gt; &amp; more" in rendered()["summary.html"]
+    page = rendered()["fixture.html"]
+    assert "&lt;sic&gt; &amp; more" in page and "<sic>" not in page
 
 
 def test_rendering_is_deterministic():
     assert rendered() == rendered()
+
+
+class Outline(HTMLParser):
+    """Tags with their attributes, and whether every opened element was closed."""
+    VOID = {"meta", "br", "input", "img", "link", "hr", "rect", "line", "path", "stop"}
+
+    def __init__(self):
+        super().__init__()
+        self.tags, self.stack, self.errors = [], [], []
+
+    def handle_starttag(self, tag, attrs):
+        self.tags.append((tag, dict(attrs)))
+        if tag not in self.VOID:
+            self.stack.append(tag)
+
+    def handle_startendtag(self, tag, attrs):
+        self.tags.append((tag, dict(attrs)))
+
+    def handle_endtag(self, tag):
+        if tag in self.VOID:
+            return
+        if not self.stack or self.stack[-1] != tag:
+            self.errors.append(f"</{tag}> closes {self.stack[-1:] or 'nothing'}")
+        else:
+            self.stack.pop()
+
+
+def outline(html):
+    parser = Outline()
+    parser.feed(html)
+    parser.close()
+    assert not parser.errors and not parser.stack, (parser.errors, parser.stack)
+    return parser.tags
+
+
+def test_paper_report_shows_every_claim_with_its_verdict_badge():
+    doc = fixture_doc()
+    paper = doc["papers"][0]
+    tags = outline(paper_html(paper, doc["tool"]))
+    articles = [a for t, a in tags if t == "article"]
+    assert [a["id"] for a in articles] == [f"claim-{c['id']}" for c in paper["claims"]]
+    assert [a["data-verdict"] for a in articles] == [c["verdict"] for c in paper["claims"]]
+    badges = [a["class"] for t, a in tags if t == "span" and "badge" in a.get("class", "")]
+    for c in paper["claims"]:
+        assert f"badge verdict-{c['verdict']}" in badges
+    # evidence is expandable: one <details> per claim that has evidence
+    assert sum(t == "details" for t, _ in tags) == sum(bool(c["evidence"]) for c in paper["claims"])
+
+
+def test_no_external_resources():
+    for name, page in rendered().items():
+        if name.endswith(".html"):
+            for tag, attrs in outline(page):
+                for key in ("src", "href"):
+                    value = attrs.get(key) or ""
+                    assert not re.match(r"(https?:)?//", value), (name, tag, value)
+            assert "<link" not in page
+
+
+def synthetic(verdicts, edges):
+    claims = [{"id": cid, "kind": "mask", "scheme": None, "at": {}, "domain": {}, "location": "",
+               "quote": "q", "stated": {}, "derived": {}, "verdict": v, "method": "exact",
+               "evidence": [], "correction": None, "depends_on": edges.get(cid, []), "note": ""}
+              for cid, v in verdicts.items()]
+    return {"id": "p", "title": "T", "authors": [], "year": None, "venue": "", "source": "",
+            "file": "p.toml", "claims": claims, "facts": []}
+
+
+def test_a_claim_resting_on_a_refuted_or_gap_claim_is_marked_transitively():
+    paper = synthetic({"a": "refuted", "b": "verified", "c": "verified", "d": "gap",
+                       "e": "verified", "f": "verified"},
+                      {"b": ["a"], "c": ["b"], "e": ["d"], "a": ["c"]})   # a-b-c is a cycle
+    deps = dependencies(paper)
+    assert deps["c"]["tainted_by"] == ["a"] and deps["b"]["tainted_by"] == ["a"]
+    assert deps["e"]["tainted_by"] == ["d"] and deps["f"]["tainted_by"] == []
+    assert deps["a"]["tainted_by"] == []          # its own verdict is not a dependency
+    tags = outline(paper_html(paper))
+    marked = {a["id"][len("claim-"):] for t, a in tags if t == "article" and a["data-tainted"] == "1"}
+    assert marked == {"b", "c", "e"}
+    assert "depends on refuted/gap claim" in paper_html(paper)
+
+
+def test_unknown_dependency_is_shown_not_fatal():
+    paper = synthetic({"a": "verified"}, {"a": ["ghost"]})
+    assert "ghost (no such claim)" in paper_html(paper)
+
+
+def test_index_links_every_paper_report_and_counts_its_verdicts():
+    doc = fixture_doc()
+    tags = outline(index_html(doc))
+    links = [a["href"] for t, a in tags if t == "a"]
+    assert links == [report_name(p["id"]) + ".html" for p in doc["papers"]]
+    paper = doc["papers"][0]
+    page = index_html(doc)
+    for v in {c["verdict"] for c in paper["claims"]}:
+        n = sum(c["verdict"] == v for c in paper["claims"])
+        assert f'<span class="badge verdict-{v}">{v} {n}</span>' in page
+
+
+def test_report_names_are_file_safe_and_never_the_index():
+    assert report_name("ko2007") == "ko2007"
+    assert report_name("index") == "index-paper"
+    assert "/" not in report_name("../x/y") and not report_name("../x").startswith(".")
+
+
+def test_check_writes_index_and_paper_reports(tmp_path, capsys):
+    index = tmp_path / "out" / "index.html"
+    assert main(["check", str(HERE / "fixture.toml"), "--html", str(index)]) == 0
+    err = capsys.readouterr().err
+    assert (tmp_path / "out" / "fixture.html").exists() and index.exists()
+    assert "fixture.html" in err                      # rendering shows progress too
+    assert main(["check", "--quiet", str(HERE / "fixture.toml"), "--html", str(index)]) == 0
+    assert capsys.readouterr().err == ""

@@ -1,0 +1,6 @@
+"""Figures of a paper's schemes (stub until the basic limit functions are drawn)."""
+from __future__ import annotations
+
+
+def paper_figures(audit, problems: list[str]) -> list[dict]:
+    return []

@@ -1,0 +1,41 @@
+"""Write the report files of a run: HTML index and per-paper pages, LaTeX (and PDF), figures."""
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Callable
+
+from .html import index_html, paper_html, report_name
+
+
+def _timed(log, label, work):
+    start = time.perf_counter()
+    value = work()
+    if log is not None:
+        log(f"  wrote {label} ({time.perf_counter() - start:.2f} s)")
+    return value
+
+
+def write_reports(doc: dict, audits=(), html_index: str | None = None,
+                  latex_dir: str | None = None, pdf: bool = False, figures: bool = True,
+                  log: Callable[[str], None] | None = None) -> list[str]:
+    """Write the reports; return the problems met (e.g. no LaTeX compiler) as lines.
+
+    ``audits`` (the engine's PaperAudit records, same papers as ``doc``) give access to the
+    masks for figures; without them, or with ``figures=False``, the reports have none.
+    """
+    problems: list[str] = []
+    by_id = {a.paper.id: a for a in audits}
+    if html_index:
+        index = Path(html_index)
+        index.parent.mkdir(parents=True, exist_ok=True)
+        for paper in doc["papers"]:
+            figs = []
+            if figures and paper["id"] in by_id:
+                from .figures import paper_figures
+                figs = paper_figures(by_id[paper["id"]], problems)
+            out = index.parent / (report_name(paper["id"]) + ".html")
+            _timed(log, str(out), lambda: out.write_text(paper_html(paper, doc.get("tool"), figs, index.name),
+                                                         encoding="utf-8"))
+        _timed(log, str(index), lambda: index.write_text(index_html(doc), encoding="utf-8"))
+    return problems
