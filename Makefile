@@ -4,7 +4,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test verify baseline bench clean
+.PHONY: install test verify pdf baseline bench clean
 
 install: $(STAMP)
 
@@ -17,9 +17,21 @@ $(STAMP): pyproject.toml
 test: install
 	$(PY) -m pytest
 
+# PDFs only where pdflatex exists: the gate must not depend on a TeX installation.
+PDF_FLAG := $(if $(shell command -v pdflatex 2>/dev/null),--pdf,)
+
 verify: install
 	$(PY) -m verify check schemes --json reports/verdicts.json --html reports/index.html \
-	    --junit reports/junit.xml --baseline baseline/verdicts.json
+	    --latex reports $(PDF_FLAG) --junit reports/junit.xml --baseline baseline/verdicts.json
+
+# Compile the LaTeX reports that `make verify` wrote (needs pdflatex; latexmk if present).
+pdf:
+	@command -v pdflatex >/dev/null || { echo "make pdf: pdflatex not found (apt-get install texlive-latex-base texlive-latex-recommended latexmk)"; exit 1; }
+	@ls reports/*.tex >/dev/null 2>&1 || { echo "make pdf: no reports/*.tex: run make verify first"; exit 1; }
+	cd reports && for f in *.tex; do \
+	    if command -v latexmk >/dev/null; then latexmk -pdf -interaction=nonstopmode -halt-on-error -quiet "$$f" && latexmk -c "$$f"; \
+	    else pdflatex -interaction=nonstopmode -halt-on-error "$$f" && pdflatex -interaction=nonstopmode -halt-on-error "$$f"; fi || exit 1; \
+	done
 
 baseline: install
 	$(PY) -m verify check schemes --quiet --baseline baseline/verdicts.json --update-baseline

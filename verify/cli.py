@@ -52,6 +52,11 @@ def build_parser() -> argparse.ArgumentParser:
     check.add_argument("--html", metavar="FILE",
                        help="write the HTML index to FILE and one report per paper beside it "
                             "(<paper-id>.html)")
+    check.add_argument("--latex", metavar="DIR",
+                       help="write one LaTeX report per paper to DIR (<paper-id>.tex)")
+    check.add_argument("--pdf", action="store_true",
+                       help="compile the LaTeX reports with latexmk or pdflatex (needs --latex); "
+                            "without a compiler the .tex files are still written")
     check.add_argument("--junit", metavar="FILE",
                        help="write JUnit XML: a claim whose verdict differs from --baseline "
                             "is a failure; without a baseline nothing fails")
@@ -157,6 +162,9 @@ def cmd_check(args) -> int:
     from .claims.engine import prepare
     for p in papers:
         prepare(p)
+    if args.pdf and not args.latex:
+        from .core.errors import InputError, Where
+        raise InputError(Where("command line", field="--pdf"), "--pdf needs --latex DIR")
     baseline = None
     if args.baseline and not args.update_baseline:       # a bad baseline is bad input: before any work
         baseline = _read_baseline(Path(args.baseline))
@@ -178,10 +186,11 @@ def cmd_check(args) -> int:
         from .render.junit import junit_xml
         Path(args.junit).parent.mkdir(parents=True, exist_ok=True)
         Path(args.junit).write_text(junit_xml(doc, baseline), encoding="utf-8")
-    if args.html:
+    if args.html or args.latex:
         from .render.reports import write_reports
         log = None if args.quiet else (lambda line: print(line, file=sys.stderr, flush=True))
-        for line in write_reports(doc, audits, html_index=args.html, log=log):
+        for line in write_reports(doc, audits, html_index=args.html, latex_dir=args.latex,
+                                  pdf=args.pdf, log=log):
             print(f"subdivision-verify: {line}", file=sys.stderr)
     status = EXIT_OK
     if args.baseline:

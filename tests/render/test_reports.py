@@ -13,6 +13,7 @@ from verify.core.loader import load_paper
 from verify.render.graph import dependencies
 from verify.render.html import index_html, paper_html, report_name
 from verify.render.json_out import document, dumps
+from verify.render.latex import paper_tex
 
 HERE = Path(__file__).parent
 
@@ -25,7 +26,8 @@ def rendered():
     doc = fixture_doc()
     paper = doc["papers"][0]
     return {"verdicts.json": dumps(doc), "index.html": index_html(doc),
-            "fixture.html": paper_html(paper, doc["tool"])}
+            "fixture.html": paper_html(paper, doc["tool"]),
+            "fixture.tex": paper_tex(paper, doc["tool"])}
 
 
 def test_golden_files(update_golden):

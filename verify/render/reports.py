@@ -11,8 +11,9 @@ from .html import index_html, paper_html, report_name
 def _timed(log, label, work):
     start = time.perf_counter()
     value = work()
+    failed = isinstance(value, tuple) and value[0] is None        # compile_pdf's (None, why)
     if log is not None:
-        log(f"  wrote {label} ({time.perf_counter() - start:.2f} s)")
+        log(f"  {'failed' if failed else 'wrote'} {label} ({time.perf_counter() - start:.2f} s)")
     return value
 
 
@@ -38,4 +39,20 @@ def write_reports(doc: dict, audits=(), html_index: str | None = None,
             _timed(log, str(out), lambda: out.write_text(paper_html(paper, doc.get("tool"), figs, index.name),
                                                          encoding="utf-8"))
         _timed(log, str(index), lambda: index.write_text(index_html(doc), encoding="utf-8"))
+    if latex_dir:
+        from .latex import compile_pdf, paper_tex
+        folder = Path(latex_dir)
+        folder.mkdir(parents=True, exist_ok=True)
+        for paper in doc["papers"]:
+            figs = []
+            if figures and paper["id"] in by_id:
+                from .figures import pdf_figures
+                figs = pdf_figures(by_id[paper["id"]], folder, problems)
+            out = folder / (report_name(paper["id"]) + ".tex")
+            _timed(log, str(out), lambda: out.write_text(paper_tex(paper, doc.get("tool"), figs),
+                                                         encoding="utf-8"))
+            if pdf:
+                made, why = _timed(log, str(out.with_suffix(".pdf")), lambda: compile_pdf(out))
+                if made is None:
+                    problems.append(why)
     return problems
