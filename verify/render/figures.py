@@ -1,10 +1,121 @@
-"""Figures of a paper's schemes (stub until the basic limit functions are drawn)."""
+"""Figures of a paper's stationary schemes: approximate basic limit functions.
+
+The basic limit function phi of a scheme with mask a and arity m satisfies
+phi = sum_i a_i phi(m . - i); k steps of subdivision of the delta sequence,
+f^{k+1}_i = sum_j a_{i - m j} f^k_j, give values f^k_i close to phi(i / m^k) for a
+convergent scheme.  The figures use the exact mask rounded to floats and say so: they
+illustrate, no verdict rests on them.  Schemes are taken through the loader's Scheme
+(``laurent``) for every instance the claims fix (no free parameters, or the claim's ``at``);
+anything that has no such exact stationary mask (e.g. a level-dependent scheme) is skipped.
+"""
 from __future__ import annotations
+
+import io
+import math
+import re
+import textwrap
+from pathlib import Path
+
+MAX_FIGURES = 8            # per paper: the first instances, in the order the claims name them
+TARGET_POINTS = 128        # subdivide until m^k >= this (k = 7 binary, 5 ternary)
+_RC = {"svg.hashsalt": "subdivision-verify", "svg.fonttype": "none",
+       "font.size": 9, "axes.titlesize": 9}
+
+
+def instances(paper) -> list[tuple[str, dict]]:
+    """(scheme key, parameter values) of each scheme instance a claim is about, deduplicated."""
+    found, seen = [], set()
+    for claim in paper.claims:
+        scheme = paper.schemes.get(claim.scheme) if claim.scheme else None
+        if scheme is None or claim.domain:
+            continue
+        at = {k: v for k, v in claim.at.items() if k in scheme.parameters}
+        if set(at) != set(scheme.parameters):
+            continue
+        key = (scheme.key, tuple(sorted((k, str(v)) for k, v in at.items())))
+        if key not in seen:
+            seen.add(key)
+            found.append((scheme.key, at))
+    return found[:MAX_FIGURES]
+
+
+def limit_function(coefficients: dict[int, float], m: int, steps: int):
+    """(x, y): f^steps of the delta sequence at the points i / m^steps."""
+    import numpy as np
+    low = min(coefficients)
+    a = np.array([coefficients.get(i, 0.0) for i in range(low, max(coefficients) + 1)])
+    f, start = np.array([1.0]), 0
+    for _ in range(steps):
+        up = np.zeros(m * (len(f) - 1) + 1)
+        up[::m] = f
+        f, start = np.convolve(up, a), m * start + low
+    x = (start + np.arange(len(f))) / float(m) ** steps
+    return x, f
+
+
+def _figure(scheme, at):
+    from matplotlib.figure import Figure
+    a = scheme.laurent(at)
+    m = scheme.arity
+    steps = max(1, math.ceil(math.log(TARGET_POINTS) / math.log(m)))
+    x, y = limit_function({i: int(c.p) / int(c.q) for i, c in a.terms().items()}, m, steps)
+    import numpy as np
+    if not np.all(np.isfinite(y)):
+        raise ArithmeticError("the iterates overflow")
+    params = ", ".join(f"{k} = {v}" for k, v in sorted(at.items()))
+    label = scheme.name + (f" ({params})" if params else "")
+    fig = Figure(figsize=(6.5, 2.8))
+    ax = fig.add_subplot()
+    ax.plot(x, y, lw=1.2, color="#1565c0")
+    ax.axhline(0, color="#999", lw=0.6)
+    ax.grid(True, lw=0.3)
+    ax.set_xlabel("x")
+    ax.set_title("\n".join(textwrap.wrap(f"{label}: basic limit function, approximated by "
+                                          f"{steps} subdivision steps of delta", 90)))
+    fig.tight_layout()
+    title = f"Basic limit function of {label} (approximation)"
+    caption = (f"Approximation, not a certified result: {steps} steps of subdivision of the delta "
+               f"sequence with the exact mask rounded to floats (arity {m}), plotted at the "
+               f"points i/{m}^{steps}.")
+    return fig, title, caption
+
+
+def _render(audit, problems, save):
+    from matplotlib import rc_context
+    out = []
+    paper = audit.paper
+    for n, (key, at) in enumerate(instances(paper), start=1):
+        scheme = paper.schemes[key]
+        try:
+            with rc_context(_RC):
+                fig, title, caption = _figure(scheme, at)
+                out.append(dict(save(fig, n), title=title, caption=caption))
+        except (AttributeError, TypeError, KeyError):
+            continue                      # not an exact stationary mask: nothing to draw
+        except (ValueError, ArithmeticError) as err:
+            problems.append(f"{paper.file}: figure of scheme {key} skipped: {err}")
+    return out
 
 
 def paper_figures(audit, problems: list[str]) -> list[dict]:
-    return []
+    """[{"title", "caption", "svg"}]: SVG text to inline in the HTML report."""
+    def save(fig, n):
+        buf = io.StringIO()
+        fig.savefig(buf, format="svg", metadata={"Date": None})
+        svg = buf.getvalue()
+        svg = svg[svg.index("<svg"):]                   # drop the XML prolog and DOCTYPE
+        return {"svg": re.sub(r"<metadata>.*?</metadata>\s*", "", svg, flags=re.S)}
+    return _render(audit, problems, save)
 
 
-def pdf_figures(audit, folder, problems: list[str]) -> list[dict]:
-    return []
+def pdf_figures(audit, folder: Path, problems: list[str]) -> list[dict]:
+    """[{"title", "caption", "pdf"}]: PDF files under folder/figures for the LaTeX report."""
+    from .html import report_name
+    stem = report_name(audit.paper.id)
+
+    def save(fig, n):
+        rel = f"figures/{stem}-limit-{n}.pdf"
+        (Path(folder) / "figures").mkdir(parents=True, exist_ok=True)
+        fig.savefig(Path(folder) / rel, format="pdf", metadata={"CreationDate": None})
+        return {"pdf": rel}
+    return _render(audit, problems, save)

@@ -31,26 +31,30 @@ def write_reports(doc: dict, audits=(), html_index: str | None = None,
         index = Path(html_index)
         index.parent.mkdir(parents=True, exist_ok=True)
         for paper in doc["papers"]:
-            figs = []
-            if figures and paper["id"] in by_id:
-                from .figures import paper_figures
-                figs = paper_figures(by_id[paper["id"]], problems)
             out = index.parent / (report_name(paper["id"]) + ".html")
-            _timed(log, str(out), lambda: out.write_text(paper_html(paper, doc.get("tool"), figs, index.name),
-                                                         encoding="utf-8"))
+
+            def html(paper=paper, out=out):
+                figs = []
+                if figures and paper["id"] in by_id:
+                    from .figures import paper_figures
+                    figs = paper_figures(by_id[paper["id"]], problems)
+                out.write_text(paper_html(paper, doc.get("tool"), figs, index.name), encoding="utf-8")
+            _timed(log, f"{out} with figures" if figures else str(out), html)
         _timed(log, str(index), lambda: index.write_text(index_html(doc), encoding="utf-8"))
     if latex_dir:
         from .latex import compile_pdf, paper_tex
         folder = Path(latex_dir)
         folder.mkdir(parents=True, exist_ok=True)
         for paper in doc["papers"]:
-            figs = []
-            if figures and paper["id"] in by_id:
-                from .figures import pdf_figures
-                figs = pdf_figures(by_id[paper["id"]], folder, problems)
             out = folder / (report_name(paper["id"]) + ".tex")
-            _timed(log, str(out), lambda: out.write_text(paper_tex(paper, doc.get("tool"), figs),
-                                                         encoding="utf-8"))
+
+            def latex(paper=paper, out=out):
+                figs = []
+                if figures and paper["id"] in by_id:
+                    from .figures import pdf_figures
+                    figs = pdf_figures(by_id[paper["id"]], folder, problems)
+                out.write_text(paper_tex(paper, doc.get("tool"), figs), encoding="utf-8")
+            _timed(log, f"{out} with figures" if figures else str(out), latex)
             if pdf:
                 made, why = _timed(log, str(out.with_suffix(".pdf")), lambda: compile_pdf(out))
                 if made is None:

@@ -1,0 +1,87 @@
+"""Figures: the approximate basic limit functions against closed forms, inline SVG, PDF files."""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from verify.claims.engine import audit
+from verify.core.loader import load_paper
+from verify.render.figures import instances, limit_function, paper_figures, pdf_figures
+
+HERE = Path(__file__).parent
+
+
+def test_linear_bspline_gives_the_hat_function_exactly():
+    x, y = limit_function({-1: 0.5, 0: 1.0, 1: 0.5}, 2, 6)
+    assert np.allclose(y, np.maximum(0.0, 1 - np.abs(x)), atol=1e-12)
+
+
+def test_chaikin_approximates_the_quadratic_bspline():
+    # Chaikin [1, 3, 3, 1]/4 from index -2: phi = N_2(x + 2), the quadratic B-spline on [-2, 1]
+    x, y = limit_function({-2: .25, -1: .75, 0: .75, 1: .25}, 2, 8)
+
+    def n2(t):
+        return np.where(t < 0, 0, np.where(t < 1, t * t / 2, np.where(
+            t < 2, (-2 * t * t + 6 * t - 3) / 2, np.where(t < 3, (3 - t) ** 2 / 2, 0))))
+    assert np.max(np.abs(y - n2(x + 2))) < 0.01
+    assert x[0] == pytest.approx(-2, abs=0.01) and x[-1] == pytest.approx(1, abs=0.01)
+
+
+def test_ternary_iterates_keep_unit_integral():
+    # sub-mask sums 1 (each residue class sums to 1): sum_i f^k_i = 3^k, i.e. integral 1
+    a = {-2: 1 / 9, -1: 1 / 3, 0: 2 / 3, 1: 7 / 9, 2: 2 / 3, 3: 1 / 3, 4: 1 / 9}   # (1+z+z^2)^3/9 shifted
+    x, y = limit_function(a, 3, 4)
+    assert y.sum() / 3 ** 4 == pytest.approx(1.0)
+
+
+@pytest.fixture(scope="module")
+def fixture_audit():
+    return audit(load_paper(HERE / "fixture.toml"))
+
+
+def test_figures_are_inline_svg_labelled_as_approximations_and_deterministic(fixture_audit):
+    problems = []
+    figs = paper_figures(fixture_audit, problems)
+    assert not problems
+    assert len(figs) == len(instances(fixture_audit.paper)) == 1
+    svg = figs[0]["svg"]
+    assert svg.startswith("<svg") and "<?xml" not in svg and "DOCTYPE" not in svg
+    assert "approximat" in figs[0]["title"].lower() and "not a certified" in figs[0]["caption"]
+    assert paper_figures(fixture_audit, []) == figs
+
+
+def test_parametric_scheme_without_values_gets_no_figure(tmp_path):
+    path = tmp_path / "p.toml"
+    path.write_text('''[paper]
+id = "p"
+title = "T"
+source = "t.txt"
+
+[schemes.s]
+arity = 2
+parameters = { w = { domain = "(0, 1/8)" } }
+mask = { lowest = -3, coefficients = "[-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w]" }
+
+[[claims]]
+id = "t"
+kind = "uncheckable"
+location = "p. 1"
+quote = "q"
+stated = { reason = "r" }
+
+[[claims]]
+id = "u"
+kind = "type"
+scheme = "s"
+location = "p. 1"
+quote = "q"
+stated = { type = "interpolating" }
+at = { w = "1/16" }
+''', encoding="utf-8")
+    paper = load_paper(path)
+    assert [(k, {n: str(v) for n, v in at.items()}) for k, at in instances(paper)] == [("s", {"w": "1/16"})]
+
+
+def test_pdf_figures_are_written_beside_the_tex(fixture_audit, tmp_path):
+    figs = pdf_figures(fixture_audit, tmp_path, [])
+    assert figs and all((tmp_path / f["pdf"]).read_bytes().startswith(b"%PDF-") for f in figs)
