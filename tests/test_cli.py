@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -237,6 +238,20 @@ def test_check_valid_file_exits_0(tmp_path, capsys):
     assert status == 0
     assert "1 claims" in out
     assert "c1" in err                                   # the progress line
+
+
+def test_progress_is_numbered_over_the_whole_run_and_quiet_silences_it(tmp_path, capsys):
+    first = write(tmp_path, paper(claims=claim("c1") + claim("c2")), "a.toml")
+    second = write(tmp_path, paper(paper_table=PAPER.replace('"tiny"', '"other"')), "b.toml")
+    status, out, err = run_main(capsys, "check", first, second)
+    assert status == 0
+    lines = [line.split() for line in err.splitlines() if line.lstrip().startswith("[")]
+    assert [(w[0], w[1], w[2]) for w in lines] == [("[1/3]", "tiny", "c1"), ("[2/3]", "tiny", "c2"),
+                                                 ("[3/3]", "other", "c1")]
+    assert all(re.fullmatch(r"\(\d+\.\d\d", w[-2]) and w[-1] == "s)" for w in lines)
+    status, out, err = run_main(capsys, "check", "--quiet", first, second,
+                                "--html", tmp_path / "r" / "index.html")
+    assert status == 0 and err == ""
 
 
 def test_check_valid_file_via_python_m_verify(tmp_path):
