@@ -1,4 +1,4 @@
-"""Command line: ``subdivision-verify check | analyze | kinds`` (also ``python -m verify``).
+"""Command line: ``subdivision-verify check | analyze | report | kinds`` (also ``python -m verify``).
 
 Exit status: 0 success; 1 verdicts differ from the baseline (or --strict and a claim is
 not verified); 2 bad input (one line naming file, claim and field); 3 internal error.
@@ -95,6 +95,19 @@ def build_parser() -> argparse.ArgumentParser:
                               "smoothness range of the family")
     analyze.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks")
     _add_budget(analyze)
+
+    report = sub.add_parser("report", help="render reports from a verdicts JSON file",
+                            description="Render the HTML / LaTeX / JUnit reports from the JSON "
+                                        "that check --json wrote, without checking again "
+                                        "(no figures of limit functions: those need the masks).")
+    report.add_argument("json_file", metavar="JSON", help="a verdicts file written by check --json")
+    report.add_argument("--html", metavar="FILE", help="HTML index (+ one page per paper beside it)")
+    report.add_argument("--latex", metavar="DIR", help="one LaTeX report per paper")
+    report.add_argument("--pdf", action="store_true", help="compile the LaTeX reports")
+    report.add_argument("--junit", metavar="FILE", help="JUnit XML")
+    report.add_argument("--baseline", metavar="FILE", help="baseline for the JUnit failures")
+    report.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
+    report.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks")
 
     sub.add_parser("kinds", help="list the claim kinds a scheme file may use")
     return parser
@@ -213,6 +226,30 @@ def cmd_check(args) -> int:
     return status
 
 
+def cmd_report(args) -> int:
+    from .core.errors import InputError, Where
+    from .render.junit import junit_xml
+    from .render.reports import write_reports
+    path = Path(args.json_file)
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError) as err:
+        raise InputError(Where(str(path)), f"cannot read the verdicts: {err}") from None
+    if not (isinstance(doc, dict) and isinstance(doc.get("papers"), list) and "summary" in doc):
+        raise InputError(Where(str(path)), "not a verdicts file of check --json")
+    if args.pdf and not args.latex:
+        raise InputError(Where("command line", field="--pdf"), "--pdf needs --latex DIR")
+    if args.junit:
+        baseline = _read_baseline(Path(args.baseline)) if args.baseline else None
+        Path(args.junit).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.junit).write_text(junit_xml(doc, baseline), encoding="utf-8")
+    log = None if args.quiet else (lambda line: print(line, file=sys.stderr, flush=True))
+    for line in write_reports(doc, (), html_index=args.html, latex_dir=args.latex, pdf=args.pdf,
+                              log=log):
+        print(f"subdivision-verify: {line}", file=sys.stderr)
+    return EXIT_OK
+
+
 def cmd_kinds(args) -> int:
     from .claims.base import KINDS
     from .claims import kinds  # noqa: F401
@@ -248,7 +285,8 @@ def main(argv=None) -> int:
         print("subdivision-verify: --max-steps and --max-word-length must be >= 1, "
               "--max-class >= 0", file=sys.stderr)
         return EXIT_INPUT
-    handlers = {"check": cmd_check, "analyze": cmd_analyze, "kinds": cmd_kinds}
+    handlers = {"check": cmd_check, "analyze": cmd_analyze, "report": cmd_report,
+                "kinds": cmd_kinds}
     try:
         return handlers[args.command](args)
     except InputError as err:

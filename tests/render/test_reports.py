@@ -158,3 +158,24 @@ def test_check_writes_index_and_paper_reports(tmp_path, capsys):
     assert "fixture.html" in err                      # rendering shows progress too
     assert main(["check", "--quiet", str(HERE / "fixture.toml"), "--html", str(index)]) == 0
     assert capsys.readouterr().err == ""
+
+
+def test_report_command_renders_from_the_json_alone(tmp_path, capsys):
+    verdicts = tmp_path / "verdicts.json"
+    assert main(["check", "--quiet", "--no-timing", str(HERE / "fixture.toml"),
+                 "--json", str(verdicts)]) == 0
+    out = tmp_path / "r"
+    assert main(["report", "--quiet", str(verdicts), "--html", str(out / "index.html"),
+                 "--latex", str(out), "--junit", str(out / "junit.xml")]) == 0
+    doc = fixture_doc()
+    page = (out / "fixture.html").read_text(encoding="utf-8")
+    # from the JSON alone: the same page as from the engine, without limit-function figures
+    assert page == paper_html(doc["papers"][0], doc["tool"])
+    assert (out / "fixture.tex").exists() and (out / "junit.xml").exists()
+
+
+def test_report_command_rejects_other_json(tmp_path, capsys):
+    bad = tmp_path / "x.json"
+    bad.write_text("[1, 2]")
+    assert main(["report", str(bad), "--html", str(tmp_path / "i.html")]) == 2
+    assert "not a verdicts file" in capsys.readouterr().err
