@@ -1,4 +1,4 @@
-"""Command line: ``subdivision-verify check | analyze | kinds`` (also ``python -m verify``).
+"""Command line: ``subdivision-verify check | analyze | report | kinds`` (also ``python -m verify``).
 
 Exit status: 0 success; 1 verdicts differ from the baseline (or --strict and a claim is
 not verified); 2 bad input (one line naming file, claim and field); 3 internal error.
@@ -49,7 +49,17 @@ def build_parser() -> argparse.ArgumentParser:
     check.add_argument("paths", nargs="*", default=["schemes"], metavar="PATH",
                        help="scheme files or directories (default: schemes/)")
     check.add_argument("--json", metavar="FILE", help="write the verdicts as JSON")
-    check.add_argument("--html", metavar="FILE", help="write an HTML summary")
+    check.add_argument("--html", metavar="FILE",
+                       help="write the HTML index to FILE and one report per paper beside it "
+                            "(<paper-id>.html)")
+    check.add_argument("--latex", metavar="DIR",
+                       help="write one LaTeX report per paper to DIR (<paper-id>.tex)")
+    check.add_argument("--pdf", action="store_true",
+                       help="compile the LaTeX reports with latexmk or pdflatex (needs --latex); "
+                            "without a compiler the .tex files are still written")
+    check.add_argument("--junit", metavar="FILE",
+                       help="write JUnit XML: a claim whose verdict differs from --baseline "
+                            "is a failure; without a baseline nothing fails")
     check.add_argument("--baseline", metavar="FILE",
                        help="compare verdicts with this baseline; exit 1 and print the "
                             "difference when they differ")
@@ -57,7 +67,7 @@ def build_parser() -> argparse.ArgumentParser:
                        help="write the current verdicts to --baseline instead of comparing")
     check.add_argument("--strict", action="store_true",
                        help="exit 1 when any claim is not verified")
-    check.add_argument("--quiet", action="store_true", help="no per-claim progress lines")
+    check.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
     check.add_argument("--no-timing", action="store_true",
                        help="leave 'seconds' out of the JSON (byte-identical reruns)")
     check.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks")
@@ -86,6 +96,19 @@ def build_parser() -> argparse.ArgumentParser:
     analyze.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks")
     _add_budget(analyze)
 
+    report = sub.add_parser("report", help="render reports from a verdicts JSON file",
+                            description="Render the HTML / LaTeX / JUnit reports from the JSON "
+                                        "that check --json wrote, without checking again "
+                                        "(no figures of limit functions: those need the masks).")
+    report.add_argument("json_file", metavar="JSON", help="a verdicts file written by check --json")
+    report.add_argument("--html", metavar="FILE", help="HTML index (+ one page per paper beside it)")
+    report.add_argument("--latex", metavar="DIR", help="one LaTeX report per paper")
+    report.add_argument("--pdf", action="store_true", help="compile the LaTeX reports")
+    report.add_argument("--junit", metavar="FILE", help="JUnit XML")
+    report.add_argument("--baseline", metavar="FILE", help="baseline for the JUnit failures")
+    report.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
+    report.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks")
+
     sub.add_parser("kinds", help="list the claim kinds a scheme file may use")
     return parser
 
@@ -106,13 +129,15 @@ def _scheme_files(paths) -> list[Path]:
     return files
 
 
-def _progress(quiet):
+def _progress(quiet, paper, done, total):
+    """One stderr line per claim, numbered over the whole run (done = claims before this paper)."""
     if quiet:
         return None
+    width = len(str(total))
 
-    def report(n, total, claim, result, seconds):
-        print(f"  [{n:>3}/{total}] {claim.id:<32} {result.verdict.value:<12} ({seconds:.2f} s)",
-              file=sys.stderr, flush=True)
+    def report(n, _, claim, result, seconds):
+        print(f"  [{done + n:>{width}}/{total}] {paper.id} {claim.id:<32} "
+              f"{result.verdict.value:<12} ({seconds:.2f} s)", file=sys.stderr, flush=True)
     return report
 
 
@@ -125,10 +150,23 @@ def _compare_baseline(current: dict[str, str], baseline: dict[str, str]) -> list
     return lines
 
 
+def _read_baseline(path: Path) -> dict[str, str]:
+    from .core.errors import InputError, Where
+    try:
+        baseline = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError(Where(str(path)), "baseline file not found "
+                         "(create it with --update-baseline)") from None
+    except json.JSONDecodeError as err:
+        raise InputError(Where(str(path)), f"malformed JSON: {err}") from None
+    if not isinstance(baseline, dict) or not all(isinstance(v, str) for v in baseline.values()):
+        raise InputError(Where(str(path)), "a baseline maps 'paper-id/claim-id' to a verdict")
+    return baseline
+
+
 def cmd_check(args) -> int:
     from .claims.engine import audit
     from .core.loader import load_paper
-    from .render.html import summary_html
     from .render.json_out import document, dumps, verdict_map
 
     budget = _budget(args)
@@ -137,11 +175,19 @@ def cmd_check(args) -> int:
     from .claims.engine import prepare
     for p in papers:
         prepare(p)
-    audits = []
+    if args.pdf and not args.latex:
+        from .core.errors import InputError, Where
+        raise InputError(Where("command line", field="--pdf"), "--pdf needs --latex DIR")
+    baseline = None
+    if args.baseline and not args.update_baseline:       # a bad baseline is bad input: before any work
+        baseline = _read_baseline(Path(args.baseline))
+    audits, done, total = [], 0, sum(len(p.claims) for p in papers)
     for paper in papers:
         if not args.quiet:
             print(f"{paper.file}: {len(paper.claims)} claims", file=sys.stderr, flush=True)
-        audits.append(audit(paper, budget, _progress(args.quiet), debug=args.debug))
+        audits.append(audit(paper, budget, _progress(args.quiet, paper, done, total),
+                            debug=args.debug))
+        done += len(paper.claims)
     doc = document(audits, budget, timing=not args.no_timing)
     counts = doc["summary"]["verdicts"]
     print(f"{doc['summary']['claims']} claims: "
@@ -149,9 +195,16 @@ def cmd_check(args) -> int:
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(dumps(doc), encoding="utf-8")
-    if args.html:
-        Path(args.html).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.html).write_text(summary_html(doc), encoding="utf-8")
+    if args.junit:
+        from .render.junit import junit_xml
+        Path(args.junit).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.junit).write_text(junit_xml(doc, baseline), encoding="utf-8")
+    if args.html or args.latex:
+        from .render.reports import write_reports
+        log = None if args.quiet else (lambda line: print(line, file=sys.stderr, flush=True))
+        for line in write_reports(doc, audits, html_index=args.html, latex_dir=args.latex,
+                                  pdf=args.pdf, log=log):
+            print(f"subdivision-verify: {line}", file=sys.stderr)
     status = EXIT_OK
     if args.baseline:
         current = verdict_map(doc)
@@ -161,14 +214,6 @@ def cmd_check(args) -> int:
             path.write_text(json.dumps(current, indent=2, sort_keys=True) + "\n", encoding="utf-8")
             print(f"baseline written: {path} ({len(current)} verdicts)")
         else:
-            from .core.errors import InputError, Where
-            try:
-                baseline = json.loads(path.read_text(encoding="utf-8"))
-            except FileNotFoundError:
-                raise InputError(Where(str(path)), "baseline file not found "
-                                 "(create it with --update-baseline)") from None
-            except json.JSONDecodeError as err:
-                raise InputError(Where(str(path)), f"malformed JSON: {err}") from None
             diff = _compare_baseline(current, baseline)
             if diff:
                 print("verdicts differ from the baseline " + str(path) + ":")
@@ -179,6 +224,30 @@ def cmd_check(args) -> int:
     if args.strict and any(c["verdict"] != "verified" for p in doc["papers"] for c in p["claims"]):
         status = EXIT_DIFFERS
     return status
+
+
+def cmd_report(args) -> int:
+    from .core.errors import InputError, Where
+    from .render.junit import junit_xml
+    from .render.reports import write_reports
+    path = Path(args.json_file)
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError) as err:
+        raise InputError(Where(str(path)), f"cannot read the verdicts: {err}") from None
+    if not (isinstance(doc, dict) and isinstance(doc.get("papers"), list) and "summary" in doc):
+        raise InputError(Where(str(path)), "not a verdicts file of check --json")
+    if args.pdf and not args.latex:
+        raise InputError(Where("command line", field="--pdf"), "--pdf needs --latex DIR")
+    if args.junit:
+        baseline = _read_baseline(Path(args.baseline)) if args.baseline else None
+        Path(args.junit).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.junit).write_text(junit_xml(doc, baseline), encoding="utf-8")
+    log = None if args.quiet else (lambda line: print(line, file=sys.stderr, flush=True))
+    for line in write_reports(doc, (), html_index=args.html, latex_dir=args.latex, pdf=args.pdf,
+                              log=log):
+        print(f"subdivision-verify: {line}", file=sys.stderr)
+    return EXIT_OK
 
 
 def cmd_kinds(args) -> int:
@@ -216,7 +285,8 @@ def main(argv=None) -> int:
         print("subdivision-verify: --max-steps and --max-word-length must be >= 1, "
               "--max-class >= 0", file=sys.stderr)
         return EXIT_INPUT
-    handlers = {"check": cmd_check, "analyze": cmd_analyze, "kinds": cmd_kinds}
+    handlers = {"check": cmd_check, "analyze": cmd_analyze, "report": cmd_report,
+                "kinds": cmd_kinds}
     try:
         return handlers[args.command](args)
     except InputError as err:
