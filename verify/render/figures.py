@@ -86,6 +86,8 @@ def _render(audit, problems, save):
     paper = audit.paper
     for n, (key, at) in enumerate(instances(paper), start=1):
         scheme = paper.schemes[key]
+        if not scheme.is_stationary:
+            continue                      # no single mask; level-k figures are not drawn yet
         try:
             with rc_context(_RC):
                 fig, title, caption = _figure(scheme, at)
