@@ -40,6 +40,7 @@ bench: install
 	$(PY) benchmarks/bench_norms.py
 	$(PY) benchmarks/bench_holder.py
 	$(PY) benchmarks/bench_families.py
+	$(PY) benchmarks/bench_nonstationary.py
 
 clean:
 	rm -rf $(VENV) reports .pytest_cache
