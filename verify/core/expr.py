@@ -40,6 +40,7 @@ class Limits:
     max_int_digits: int = 300
     max_exponent: int = 1024
     max_size: int = 200_000      # estimated bits / terms of a power before it is built
+    max_result_bits: int = 12_000  # numerator/denominator of any value: str() of ints stops at 4300 digits
 
 
 DEFAULT_LIMITS = Limits()
@@ -112,7 +113,20 @@ class _Translator:
         method = getattr(self, "visit_" + type(node).__name__, None)
         if method is None:
             raise ExprError(f"construct not allowed in an expression: {type(node).__name__}")
-        return method(node, depth + 1)
+        result = method(node, depth + 1)
+        for v in (result if isinstance(result, list) else (result,)):
+            self._check_numbers(v)
+        return result
+
+    def _check_numbers(self, value):
+        # Products of allowed powers (or a binomial) can still build numbers too big to print
+        # (str() of an int stops at 4300 digits) or to compute with; they may sit inside a term.
+        if not isinstance(value, sympy.Basic):
+            return
+        numbers = (value,) if value.is_Rational else value.atoms(sympy.Rational)
+        limit = self.limits.max_result_bits
+        if any(max(int(v.p).bit_length(), int(v.q).bit_length()) > limit for v in numbers):
+            raise ExprError(f"number too large (more than {limit} bits)")
 
     def visit_Expression(self, node, depth):
         return self.visit(node.body, depth)

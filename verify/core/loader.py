@@ -14,6 +14,8 @@ from typing import Any, Callable, Mapping
 import sympy
 
 from .errors import InputError, Where
+from .laurent import Laurent, to_fmpq
+from .limits import TimeLimitExceeded, time_limit
 from .expr import (BUILTIN_CONSTANTS, BUILTIN_FUNCTIONS, ExprError, parse_expr_safe,
                    parse_list_safe, parse_printed_decimal)
 from .scheme import (Claim, Domain, Paper, Parameter, Rule, Scheme, bspline_function,
@@ -24,10 +26,12 @@ __all__ = ["load_paper", "exact_value", "parse_domain", "ValueReader", "Z"]
 Z = sympy.Symbol("z")
 _IDENT = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 RESERVED = {"z"} | set(BUILTIN_CONSTANTS) | set(BUILTIN_FUNCTIONS)
-MAX_FILE_BYTES = 2_000_000
+MAX_FILE_BYTES = 2_000_000     # a paper with every claim is about 50 kB
 MAX_ARITY = 1000
 MAX_INDEX = 100_000          # |mask index|, |rule offset|, |power of z|: keeps masks small
 MAX_SPAN = 1000              # last - first index of a mask
+MAX_NESTING = 32             # arrays and tables inside each other; real files need about 7
+MAX_LOAD_SECONDS = 60        # loading one file (with its includes); normal files take < 1 s
 
 FLOAT_HINT = ("a float where an exact value is needed: write it as a fraction in a string "
               "(\"1/50\")")
@@ -296,8 +300,72 @@ def _read_functions(reader: ValueReader, symbols) -> dict[str, Callable]:
     return functions
 
 
+def _z_degrees(expr) -> tuple[int, int] | None:
+    """Bounds (lowest, highest) on the powers of z in expr, before expanding; None if unknown."""
+    if not expr.has(Z):
+        return 0, 0
+    if expr == Z:
+        return 1, 1
+    if expr.is_Add or expr.is_Mul:
+        parts = [_z_degrees(a) for a in expr.args]
+        if any(p is None for p in parts):
+            return None
+        if expr.is_Add:
+            return min(p[0] for p in parts), max(p[1] for p in parts)
+        return sum(p[0] for p in parts), sum(p[1] for p in parts)
+    if expr.is_Pow and expr.exp.is_Integer:
+        base, n = _z_degrees(expr.base), int(expr.exp)
+        if base is None or (n < 0 and base[0] != base[1]):
+            return None
+        return (n * base[0], n * base[1]) if n >= 0 else (n * base[1], n * base[0])
+    return None
+
+
+class _NotRational(Exception):
+    pass
+
+
+def _flint_laurent(expr):
+    """expr as an exact flint Laurent polynomial when it has rational coefficients only.
+
+    sympy.expand of a product of large powers is slow (about 20 s for (1+z)^500 (1-z)^500);
+    flint multiplies the same in microseconds.
+    """
+    if expr.is_Rational:
+        return Laurent.monomial(0, to_fmpq(expr))
+    if expr == Z:
+        return Laurent.monomial(1)
+    if expr.is_Add or expr.is_Mul:
+        parts = [_flint_laurent(a) for a in expr.args]
+        out = parts[0]
+        for p in parts[1:]:
+            out = out + p if expr.is_Add else out * p
+        return out
+    if expr.is_Pow and expr.exp.is_Integer:
+        base, n = _flint_laurent(expr.base), int(expr.exp)
+        if n >= 0:
+            return base ** n
+        if len(base.terms()) == 1:                  # a monomial c z^k: inverse c^-1 z^-k
+            (k, c), = base.terms().items()
+            return Laurent.monomial(k * n, (1 / c) ** -n)
+    raise _NotRational
+
+
 def laurent_terms(expr: sympy.Expr, where: Where) -> dict[int, sympy.Expr]:
     """Split an expression into {power of z: coefficient}; it must be a Laurent polynomial."""
+    bounds = _z_degrees(expr)
+    if bounds is not None:
+        if max(abs(bounds[0]), abs(bounds[1])) > MAX_INDEX:
+            raise InputError(where, f"a power of z beyond the limit {MAX_INDEX}")
+        if bounds[1] - bounds[0] > MAX_SPAN:
+            raise InputError(where, f"the symbol spans up to {bounds[1] - bounds[0] + 1} powers "
+                             f"of z; at most {MAX_SPAN + 1} are supported")
+        try:
+            fast = _flint_laurent(expr)
+        except _NotRational:
+            pass
+        else:
+            return {i: sympy.Rational(int(c.p), int(c.q)) for i, c in fast.terms().items()}
     terms: dict[int, sympy.Expr] = {}
     for term in sympy.Add.make_args(sympy.expand(expr)):
         coeff, power = term.as_coeff_exponent(Z)
@@ -478,11 +546,30 @@ def _read_toml(path: Path, display: str) -> dict:
     if len(data) > MAX_FILE_BYTES:
         raise InputError(Where(display), f"file larger than {MAX_FILE_BYTES} bytes")
     try:
-        return tomllib.loads(data.decode("utf-8"))
+        doc = tomllib.loads(data.decode("utf-8"))
     except UnicodeDecodeError:
         raise InputError(Where(display), "not UTF-8 text") from None
     except tomllib.TOMLDecodeError as err:
         raise InputError(Where(display), f"malformed TOML: {err}") from None
+    except RecursionError:           # tomllib recurses once per level of [[[...]]] or {a = {...}}
+        raise InputError(Where(display), f"arrays or tables nested too deeply (more than "
+                         f"{MAX_NESTING} levels)") from None
+    if _nesting(doc) > MAX_NESTING:  # later stages (and the JSON writer) recurse too
+        raise InputError(Where(display), f"arrays or tables nested more than {MAX_NESTING} levels deep")
+    return doc
+
+
+def _nesting(value) -> int:
+    """Depth of nested arrays and tables, without recursion."""
+    deepest, stack = 0, [(value, 1)]
+    while stack:
+        item, depth = stack.pop()
+        deepest = max(deepest, depth)
+        if isinstance(item, dict):
+            stack.extend((v, depth + 1) for v in item.values())
+        elif isinstance(item, list):
+            stack.extend((v, depth + 1) for v in item)
+    return deepest
 
 
 def _read_schemes(data: dict, display: str) -> dict[str, Scheme]:
@@ -529,9 +616,21 @@ def _included(data, path: Path, display: str, stack) -> dict[str, Scheme]:
 
 
 def load_paper(path: str | Path) -> Paper:
-    """Load and validate one paper's scheme file (claims' stated fields are validated by kind later)."""
+    """Load and validate one paper's scheme file (claims' stated fields are validated by kind later).
+
+    A file whose expressions take longer than MAX_LOAD_SECONDS to expand is bad input
+    (POSIX only, see :mod:`verify.core.limits`).
+    """
     path = Path(path)
-    display = path.name
+    try:
+        with time_limit(MAX_LOAD_SECONDS):
+            return _load_paper(path, path.name)
+    except TimeLimitExceeded:
+        raise InputError(Where(path.name), f"loading took longer than {MAX_LOAD_SECONDS} s: an "
+                         "expression is too expensive to expand (simplify it)") from None
+
+
+def _load_paper(path: Path, display: str) -> Paper:
     data = _read_toml(path, display)
     unknown = sorted(set(data) - {"paper", "include", "schemes", "claims"})
     if unknown:
