@@ -62,6 +62,9 @@ def build_parser() -> argparse.ArgumentParser:
                        help="leave 'seconds' out of the JSON (byte-identical reruns)")
     check.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks")
     _add_budget(check)
+    check.add_argument("--max-seconds-per-claim", type=float, default=120.0, metavar="S",
+                       help="wall-clock limit of one claim; a claim that reaches it is "
+                            "'inconclusive' (default 120; POSIX only, no limit elsewhere)")
 
     analyze = sub.add_parser("analyze", help="full analysis of one mask typed on the command line",
                              description="Analyse a stationary mask: sub-mask sums, smoothing "
@@ -141,7 +144,8 @@ def cmd_check(args) -> int:
     for paper in papers:
         if not args.quiet:
             print(f"{paper.file}: {len(paper.claims)} claims", file=sys.stderr, flush=True)
-        audits.append(audit(paper, budget, _progress(args.quiet), debug=args.debug))
+        audits.append(audit(paper, budget, _progress(args.quiet), debug=args.debug,
+                            max_seconds=args.max_seconds_per_claim))
     doc = document(audits, budget, timing=not args.no_timing)
     counts = doc["summary"]["verdicts"]
     print(f"{doc['summary']['claims']} claims: "
@@ -215,6 +219,9 @@ def main(argv=None) -> int:
             or getattr(args, "max_class", 0) < 0:
         print("subdivision-verify: --max-steps and --max-word-length must be >= 1, "
               "--max-class >= 0", file=sys.stderr)
+        return EXIT_INPUT
+    if not getattr(args, "max_seconds_per_claim", 1) > 0:       # also rejects nan
+        print("subdivision-verify: --max-seconds-per-claim must be > 0", file=sys.stderr)
         return EXIT_INPUT
     handlers = {"check": cmd_check, "analyze": cmd_analyze, "kinds": cmd_kinds}
     try:

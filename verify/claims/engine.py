@@ -6,11 +6,13 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from ..analysis.stationary import Budget
+from ..core import loader
 from ..core.errors import InputError
+from ..core.limits import TimeLimitExceeded, time_limit
 from ..core.loader import ValueReader
 from ..core.scheme import Claim, Paper
 from . import kinds  # noqa: F401  (registers the claim kinds)
-from .base import KINDS, CheckContext, Kind
+from .base import KINDS, CheckContext, Kind, inconclusive
 from .verdict import Result
 
 
@@ -40,38 +42,43 @@ class PaperAudit:
 
 
 MAX_FACT_MATRIX = 40       # transition matrices larger than this are not analysed for facts
+MAX_SECONDS_PER_CLAIM = 120.0   # default wall-clock limit of one claim (and of one scheme's facts)
+TIME_HINT = "raise --max-seconds-per-claim"
 
 
-def scheme_facts(paper: Paper, cache: dict) -> tuple[dict, ...]:
+def scheme_facts(paper: Paper, cache: dict, max_seconds: float | None = None) -> tuple[dict, ...]:
     """Smoothness and Hoelder regularity of each scheme instance the claims touched.
 
-    A fact that cannot be computed is recorded with the reason, never fatal: facts are
-    not claims, and no verdict depends on them.
+    A fact that cannot be computed (or not within ``max_seconds``) is recorded with the
+    reason, never fatal: facts are not claims, and no verdict depends on them.
     """
     from ..analysis.jsr import window_size
     facts = []
     for (key, at), an in sorted(cache.items(), key=lambda item: (item[0][0], item[0][1])):
         record = {"scheme": key, "name": paper.schemes[key].name, "at": dict(at)}
         try:
-            record.update({"certified_class": an.smoothness.certified_class,
-                           "support_size": str(an.support_size),
-                           "approximation_order": an.approximation_order})
-            if not an.sum_rules:
-                record["holder"] = None
-            else:
-                b = an.normalized_difference(an.factors)
-                size, _ = window_size(b.low, b.high, an.m)
-                if size > MAX_FACT_MATRIX:
-                    record["holder"] = {"skipped": f"transition matrices of size {size}"}
+            with time_limit(max_seconds):
+                record.update({"certified_class": an.smoothness.certified_class,
+                               "support_size": str(an.support_size),
+                               "approximation_order": an.approximation_order})
+                if not an.sum_rules:
+                    record["holder"] = None
                 else:
-                    h = an.holder
-                    record["holder"] = {
-                        "lower": str(h.lower.lower()), "upper": str(h.upper.upper()),
-                        "exact": str(h.exact_form) if h.exact_form is not None else None,
-                        "width": f"{h.width:.3g}",
-                        "method": "exact" if h.exact_form is not None else "certified-interval"}
+                    b = an.normalized_difference(an.factors)
+                    size, _ = window_size(b.low, b.high, an.m)
+                    if size > MAX_FACT_MATRIX:
+                        record["holder"] = {"skipped": f"transition matrices of size {size}"}
+                    else:
+                        h = an.holder
+                        record["holder"] = {
+                            "lower": str(h.lower.lower()), "upper": str(h.upper.upper()),
+                            "exact": str(h.exact_form) if h.exact_form is not None else None,
+                            "width": f"{h.width:.3g}",
+                            "method": "exact" if h.exact_form is not None else "certified-interval"}
         except (ArithmeticError, ValueError) as err:
             record["error"] = f"{type(err).__name__}: {err}"
+        except TimeLimitExceeded:
+            record["error"] = f"not computed within {max_seconds:g} s ({TIME_HINT})"
         facts.append(record)
     return tuple(facts)
 
@@ -101,7 +108,12 @@ def prepare(paper: Paper) -> list[PreparedClaim]:
                 except ValueError as err:
                     raise InputError(claim.where("at"), str(err)) from None
         reader = ValueReader(claim.stated, claim.where("stated"))
-        stated = kind.parse(reader, claim, scheme, paper)
+        try:                         # stated values and 'at' go through sympy: bound them like loading
+            with time_limit(loader.MAX_LOAD_SECONDS):
+                stated = kind.parse(reader, claim, scheme, paper)
+        except TimeLimitExceeded:
+            raise InputError(claim.where("stated"), f"reading the stated values took longer than "
+                             f"{loader.MAX_LOAD_SECONDS} s (simplify them)") from None
         reader.finish()
         prepared.append(PreparedClaim(claim, kind, stated))
     return prepared
@@ -109,7 +121,10 @@ def prepare(paper: Paper) -> list[PreparedClaim]:
 
 def audit(paper: Paper, budget: Budget | None = None,
           progress: Callable[[int, int, Claim, Result, float], None] | None = None,
-          debug: bool = False) -> PaperAudit:
+          debug: bool = False,
+          max_seconds: float | None = MAX_SECONDS_PER_CLAIM) -> PaperAudit:
+    """Check every claim; one that runs longer than ``max_seconds`` (None: no limit) is
+    inconclusive (POSIX only: see :mod:`verify.core.limits`)."""
     prepared = prepare(paper)
     budget = budget or Budget()
     cache: dict = {}
@@ -118,7 +133,11 @@ def audit(paper: Paper, budget: Budget | None = None,
         ctx = CheckContext(paper, item.claim, budget, cache)
         start = time.perf_counter()
         try:
-            result = item.kind.check(ctx, item.stated)
+            with time_limit(max_seconds):
+                result = item.kind.check(ctx, item.stated)
+        except TimeLimitExceeded:
+            result = timed_out(max_seconds)
+            cache.clear()        # the interrupted analysis may hold half-built state: recompute
         except Exception as err:
             if debug:
                 raise
@@ -129,4 +148,9 @@ def audit(paper: Paper, budget: Budget | None = None,
         outcomes.append(ClaimOutcome(item.claim, result, seconds))
         if progress is not None:
             progress(n, len(prepared), item.claim, result, seconds)
-    return PaperAudit(paper, tuple(outcomes), scheme_facts(paper, cache))
+    return PaperAudit(paper, tuple(outcomes), scheme_facts(paper, cache, max_seconds))
+
+
+def timed_out(max_seconds: float) -> Result:
+    return inconclusive({"time_limit_seconds": max_seconds},
+                        [f"the derivation did not finish within {max_seconds:g} s: {TIME_HINT}"])

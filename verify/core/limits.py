@@ -11,6 +11,7 @@ between Python bytecodes, so one long call into native code (flint, gmpy) finish
 """
 from __future__ import annotations
 
+import math
 import signal
 import threading
 import time
@@ -42,7 +43,7 @@ def time_limit(seconds: float | None):
     Nested limits work: the inner one is armed for its body, and on exit the outer alarm
     is re-armed with the time it has left (at once if that has run out).
     """
-    if not seconds or seconds <= 0 or not time_limits_supported():
+    if not seconds or seconds <= 0 or math.isinf(seconds) or not time_limits_supported():
         yield
         return
 

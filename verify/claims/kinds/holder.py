@@ -99,9 +99,13 @@ class HolderNormFormulaKind(Kind):
     summary = "R_H = c + v^k with m^(-k v^k) = ||((1/m) S_n)^k||, claimed for every k"
 
     def parse(self, reader, claim, scheme, paper):
+        steps = reader.integer("check_steps", required=False, default=4, minimum=1)
+        if scheme.arity ** steps > 2 ** 22:      # the same size limit as a norm claim's steps
+            bad(claim, "stated.check_steps", f"{scheme.arity}^{steps} residue classes are beyond "
+                                             "the exact norm's size limit (2^22)")
         return {"order": reader.integer("difference", minimum=1),
                 "offset": reader.exact("offset"),
-                "steps": reader.integer("check_steps", required=False, default=4, minimum=1)}
+                "steps": steps}
 
     def check(self, ctx, stated):
         an = ctx.analysis()

@@ -12,6 +12,8 @@ from ..base import Kind, bad, discrepancy, fmt, rat, refuted, register, verified
 X = sympy.Symbol("x")
 
 
+MAX_NODES = 32      # symbolic Lagrange polynomials: 2000 nodes ran for minutes
+
 @register
 class LagrangeBasisKind(Kind):
     name = "lagrange-basis"
@@ -23,6 +25,8 @@ class LagrangeBasisKind(Kind):
         nodes = reader.integer_list("nodes", min_length=2)
         if len(set(nodes)) != len(nodes):
             bad(claim, "stated.nodes", "nodes must be distinct")
+        if len(nodes) > MAX_NODES:
+            bad(claim, "stated.nodes", f"more than {MAX_NODES} nodes are not supported")
         table = reader.table_of("polynomials", required=True)
         polys = {}
         from ...core.loader import exact_value
@@ -102,7 +106,12 @@ class LagrangeReproductionKind(Kind):
         nodes = reader.integer_list("nodes", min_length=1)
         if len(set(nodes)) != len(nodes):
             bad(claim, "stated.nodes", "nodes must be distinct")
-        return {"nodes": nodes, "degree": reader.integer("degree", minimum=0)}
+        if len(nodes) > MAX_NODES:
+            bad(claim, "stated.nodes", f"more than {MAX_NODES} nodes are not supported")
+        degree = reader.integer("degree", minimum=0)
+        if degree > MAX_NODES:       # symbolic p of degree d: d + 1 coefficients, cost grows fast
+            bad(claim, "stated.degree", f"degree above {MAX_NODES} is not supported")
+        return {"nodes": nodes, "degree": degree}
 
     def check(self, ctx, stated):
         nodes, d = stated["nodes"], stated["degree"]

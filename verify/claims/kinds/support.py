@@ -163,8 +163,10 @@ class ParametrisationKind(Kind):
     variables = ("k",)
 
     def parse(self, reader, claim, scheme, paper):
-        return {"offset": reader.exact("offset", symbols={"k": K}),
-                "level_shift": reader.integer("level_shift", required=False, default=0, minimum=0)}
+        shift = reader.integer("level_shift", required=False, default=0, minimum=0)
+        if shift > 64:               # m^-(k+s) with a huge s: sympy grinds on the number
+            bad(claim, "stated.level_shift", "a level shift above 64 is not supported")
+        return {"offset": reader.exact("offset", symbols={"k": K}), "level_shift": shift}
 
     @undecided_is_inconclusive
     def check(self, ctx, stated):
