@@ -235,3 +235,15 @@ def test_python_m_verify_on_an_attack_exits_2_and_runs_nothing(tmp_path, sentine
                          capture_output=True, text=True, timeout=120)
     assert run.returncode == 2, run.stderr
     assert "only calls of named functions" in run.stderr
+
+
+@pytest.mark.parametrize("text", ["1if 1 else 2", "2in x", "0x1for", '"\\>"'])
+def test_python_syntax_warnings_do_not_escape(text):
+    """ast.parse warns about such strings; under -W always that would add lines to the CLI's
+    one-line error."""
+    import warnings
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        with pytest.raises(ExprError):
+            parse_expr_safe(text, {"x": sympy.Symbol("x")})
+    assert not caught, [str(w.message) for w in caught]

@@ -17,6 +17,7 @@ verify.core.expr.ExprError: unknown function '__import__'
 from __future__ import annotations
 
 import ast
+import warnings
 from dataclasses import dataclass
 from decimal import Decimal, InvalidOperation
 from typing import Callable, Mapping
@@ -272,7 +273,11 @@ def _parse(text, symbols, functions, limits, allow_lists):
         raise ExprError("empty expression")
     try:
         # '^' is a power here; Python would read it as xor with the wrong precedence.
-        tree = ast.parse(text.strip().replace("^", "**"), mode="eval")
+        # Warnings off: ast.parse warns on stderr about e.g. "1z" or "\>", which would add
+        # lines to the one-line error of the CLI.
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            tree = ast.parse(text.strip().replace("^", "**"), mode="eval")
     except SyntaxError as err:
         raise ExprError(f"syntax error: {err.msg}") from None
     except (RecursionError, MemoryError, ValueError):
