@@ -72,6 +72,9 @@ def build_parser() -> argparse.ArgumentParser:
                        help="leave 'seconds' out of the JSON (byte-identical reruns)")
     check.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks")
     _add_budget(check)
+    check.add_argument("--max-seconds-per-claim", type=float, default=120.0, metavar="S",
+                       help="wall-clock limit of one claim; a claim that reaches it is "
+                            "'inconclusive' (default 120; POSIX only, no limit elsewhere)")
 
     analyze = sub.add_parser("analyze", help="full analysis of one mask typed on the command line",
                              description="Analyse a stationary mask: sub-mask sums, smoothing "
@@ -185,9 +188,14 @@ def cmd_check(args) -> int:
     for paper in papers:
         if not args.quiet:
             print(f"{paper.file}: {len(paper.claims)} claims", file=sys.stderr, flush=True)
+<<<<<<< HEAD
         audits.append(audit(paper, budget, _progress(args.quiet, paper, done, total),
                             debug=args.debug))
         done += len(paper.claims)
+=======
+        audits.append(audit(paper, budget, _progress(args.quiet), debug=args.debug,
+                            max_seconds=args.max_seconds_per_claim))
+>>>>>>> hardening
     doc = document(audits, budget, timing=not args.no_timing)
     counts = doc["summary"]["verdicts"]
     print(f"{doc['summary']['claims']} claims: "
@@ -285,8 +293,15 @@ def main(argv=None) -> int:
         print("subdivision-verify: --max-steps and --max-word-length must be >= 1, "
               "--max-class >= 0", file=sys.stderr)
         return EXIT_INPUT
+<<<<<<< HEAD
     handlers = {"check": cmd_check, "analyze": cmd_analyze, "report": cmd_report,
                 "kinds": cmd_kinds}
+=======
+    if not getattr(args, "max_seconds_per_claim", 1) > 0:       # also rejects nan
+        print("subdivision-verify: --max-seconds-per-claim must be > 0", file=sys.stderr)
+        return EXIT_INPUT
+    handlers = {"check": cmd_check, "analyze": cmd_analyze, "kinds": cmd_kinds}
+>>>>>>> hardening
     try:
         return handlers[args.command](args)
     except InputError as err:

@@ -17,6 +17,7 @@ verify.core.expr.ExprError: unknown function '__import__'
 from __future__ import annotations
 
 import ast
+import warnings
 from dataclasses import dataclass
 from decimal import Decimal, InvalidOperation
 from typing import Callable, Mapping
@@ -40,6 +41,7 @@ class Limits:
     max_int_digits: int = 300
     max_exponent: int = 1024
     max_size: int = 200_000      # estimated bits / terms of a power before it is built
+    max_result_bits: int = 12_000  # numerator/denominator of any value: str() of ints stops at 4300 digits
 
 
 DEFAULT_LIMITS = Limits()
@@ -112,7 +114,20 @@ class _Translator:
         method = getattr(self, "visit_" + type(node).__name__, None)
         if method is None:
             raise ExprError(f"construct not allowed in an expression: {type(node).__name__}")
-        return method(node, depth + 1)
+        result = method(node, depth + 1)
+        for v in (result if isinstance(result, list) else (result,)):
+            self._check_numbers(v)
+        return result
+
+    def _check_numbers(self, value):
+        # Products of allowed powers (or a binomial) can still build numbers too big to print
+        # (str() of an int stops at 4300 digits) or to compute with; they may sit inside a term.
+        if not isinstance(value, sympy.Basic):
+            return
+        numbers = (value,) if value.is_Rational else value.atoms(sympy.Rational)
+        limit = self.limits.max_result_bits
+        if any(max(int(v.p).bit_length(), int(v.q).bit_length()) > limit for v in numbers):
+            raise ExprError(f"number too large (more than {limit} bits)")
 
     def visit_Expression(self, node, depth):
         return self.visit(node.body, depth)
@@ -258,7 +273,11 @@ def _parse(text, symbols, functions, limits, allow_lists):
         raise ExprError("empty expression")
     try:
         # '^' is a power here; Python would read it as xor with the wrong precedence.
-        tree = ast.parse(text.strip().replace("^", "**"), mode="eval")
+        # Warnings off: ast.parse warns on stderr about e.g. "1z" or "\>", which would add
+        # lines to the one-line error of the CLI.
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            tree = ast.parse(text.strip().replace("^", "**"), mode="eval")
     except SyntaxError as err:
         raise ExprError(f"syntax error: {err.msg}") from None
     except (RecursionError, MemoryError, ValueError):
