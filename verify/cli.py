@@ -188,14 +188,9 @@ def cmd_check(args) -> int:
     for paper in papers:
         if not args.quiet:
             print(f"{paper.file}: {len(paper.claims)} claims", file=sys.stderr, flush=True)
-<<<<<<< HEAD
         audits.append(audit(paper, budget, _progress(args.quiet, paper, done, total),
-                            debug=args.debug))
+                            debug=args.debug, max_seconds=args.max_seconds_per_claim))
         done += len(paper.claims)
-=======
-        audits.append(audit(paper, budget, _progress(args.quiet), debug=args.debug,
-                            max_seconds=args.max_seconds_per_claim))
->>>>>>> hardening
     doc = document(audits, budget, timing=not args.no_timing)
     counts = doc["summary"]["verdicts"]
     print(f"{doc['summary']['claims']} claims: "
@@ -293,15 +288,11 @@ def main(argv=None) -> int:
         print("subdivision-verify: --max-steps and --max-word-length must be >= 1, "
               "--max-class >= 0", file=sys.stderr)
         return EXIT_INPUT
-<<<<<<< HEAD
-    handlers = {"check": cmd_check, "analyze": cmd_analyze, "report": cmd_report,
-                "kinds": cmd_kinds}
-=======
     if not getattr(args, "max_seconds_per_claim", 1) > 0:       # also rejects nan
         print("subdivision-verify: --max-seconds-per-claim must be > 0", file=sys.stderr)
         return EXIT_INPUT
-    handlers = {"check": cmd_check, "analyze": cmd_analyze, "kinds": cmd_kinds}
->>>>>>> hardening
+    handlers = {"check": cmd_check, "analyze": cmd_analyze, "report": cmd_report,
+                "kinds": cmd_kinds}
     try:
         return handlers[args.command](args)
     except InputError as err:
