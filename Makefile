@@ -4,7 +4,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test verify baseline bench clean
+.PHONY: install test verify baseline bench fuzz mutate clean
 
 install: $(STAMP)
 
@@ -29,5 +29,19 @@ bench: install
 	$(PY) benchmarks/bench_holder.py
 	$(PY) benchmarks/bench_families.py
 
+# Many more examples than `make test` (profile 'fuzz' in tests/conftest.py), then the atheris
+# harness for coverage-guided runs when atheris is installed (pip install atheris).
+FUZZ_RUNS ?= 20000
+fuzz: install
+	HYPOTHESIS_PROFILE=fuzz $(PY) -m pytest -p no:cacheprovider tests/core/test_fuzz.py
+	@if $(PY) -c "import atheris" 2>/dev/null; then \
+	    $(PY) fuzz/atheris_fuzz.py expr -atheris_runs=$(FUZZ_RUNS) && \
+	    $(PY) fuzz/atheris_fuzz.py loader -atheris_runs=$(FUZZ_RUNS) -max_len=60000; \
+	else echo "atheris not importable: skipping the coverage-guided harness (fuzz/atheris_fuzz.py)"; fi
+
+# Perturb every stated value of schemes/*.toml; no mutant of a verified claim may stay verified.
+mutate: install
+	$(PY) tools/mutate.py --report reports/mutation.txt
+
 clean:
-	rm -rf $(VENV) reports/verdicts.json reports/index.html .pytest_cache
+	rm -rf $(VENV) reports/verdicts.json reports/index.html reports/mutation.txt .pytest_cache
