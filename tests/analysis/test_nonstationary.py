@@ -83,3 +83,11 @@ def test_difference_order_is_two(sy):
     ls, dom = sy
     v, lead, bad = ls.difference_order(dom)
     assert (v, bad) == (2, None) and lead > 0
+
+
+def test_matrix_kind_handles_complex_eigenvalues():
+    from verify.claims.kinds.nonstationary import MatrixKind
+    rotation = sympy.Matrix([[0, -1], [1, 0]])          # eigenvalues +-i, spectral radius 1
+    result = MatrixKind().check(None, {"matrices": [rotation], "spectral_radius": sympy.Integer(1),
+                                       "norm": None})
+    assert result.verdict.value == "verified"

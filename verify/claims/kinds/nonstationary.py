@@ -463,7 +463,7 @@ class MatrixKind(Kind):
             norm = max(sum(abs(x) for x in M.row(i)) for i in range(M.rows))
             radii.append(sympy.nsimplify(rho))
             norms.append(norm)
-            ev.append(f"A_{n}: eigenvalues {', '.join(str(e) for e in sorted(eig, key=lambda e: sympy.N(e)))}"
+            ev.append(f"A_{n}: eigenvalues {', '.join(str(e) for e in sorted(eig, key=lambda e: (float(sympy.re(sympy.N(e))), float(sympy.im(sympy.N(e))))))}"
                       f"; spectral radius {rho}; ||A_{n}||_inf = {norm} (exact)")
         derived = {"spectral_radii": [str(r) for r in radii], "norm": str(max(norms))}
         wrong = []
