@@ -88,6 +88,8 @@ def test_difference_order_is_two(sy):
 def test_matrix_kind_handles_complex_eigenvalues():
     from verify.claims.kinds.nonstationary import MatrixKind
     rotation = sympy.Matrix([[0, -1], [1, 0]])          # eigenvalues +-i, spectral radius 1
-    result = MatrixKind().check(None, {"matrices": [rotation], "spectral_radius": sympy.Integer(1),
-                                       "norm": None})
-    assert result.verdict.value == "verified"
+    def check(rho):
+        return MatrixKind().check(None, {"matrices": [rotation], "spectral_radius": rho,
+                                         "norm": None}).verdict.value
+    assert check(sympy.Integer(2)) == "refuted"
+    assert check(sympy.Integer(1)) != "refuted"       # |+-i| = 1, not a real eigenvalue

@@ -456,21 +456,36 @@ class MatrixKind(Kind):
                 "norm": reader.exact("norm", required=False, rational=True)}
 
     def check(self, ctx, stated):
+        from ...analysis.halfangle import _precision
         radii, norms, ev = [], [], []
-        for n, M in enumerate(stated["matrices"]):
-            eig = M.eigenvals()
-            rho = max(sympy.Abs(e) for e in eig)
-            norm = max(sum(abs(x) for x in M.row(i)) for i in range(M.rows))
-            radii.append(sympy.nsimplify(rho))
-            norms.append(norm)
-            ev.append(f"A_{n}: eigenvalues {', '.join(str(e) for e in sorted(eig, key=lambda e: (float(sympy.re(sympy.N(e))), float(sympy.im(sympy.N(e))))))}"
-                      f"; spectral radius {rho}; ||A_{n}||_inf = {norm} (exact)")
-        derived = {"spectral_radii": [str(r) for r in radii], "norm": str(max(norms))}
-        wrong = []
-        if stated["spectral_radius"] is not None and any(r != stated["spectral_radius"] for r in radii):
-            wrong.append(f"the spectral radii are {', '.join(map(str, radii))}, not {stated['spectral_radius']}")
+        with _precision(256):
+            for n, M in enumerate(stated["matrices"]):
+                A = flint.fmpq_mat(M.rows, M.cols, [flint.fmpq(int(x.p), int(x.q)) for x in M])
+                cp = A.charpoly()
+                roots = flint.fmpz_poly(cp.numer().coeffs()).complex_roots()
+                rho = max((abs(r) for r, _ in roots), key=lambda b: float(b.mid()))
+                rational = [r for r in cp.roots()] if hasattr(cp, "roots") else []
+                norm = max(sum(abs(x) for x in M.row(i)) for i in range(M.rows))
+                radii.append((rho, cp))
+                norms.append(norm)
+                ev.append(f"A_{n}: characteristic polynomial {cp}; rational eigenvalues "
+                          f"{', '.join(str(r) for r, _ in rational) or 'none'}; spectral radius in "
+                          f"{rho.str(12)}; ||A_{n}||_inf = {norm} (exact)")
+        derived = {"spectral_radii": [r.str(12) for r, _ in radii], "norm": str(max(norms))}
+        wrong, undecided = [], []
+        target = stated["spectral_radius"]
+        if target is not None:
+            q = flint.fmpq(int(target.p), int(target.q))
+            for n, (rho, cp) in enumerate(radii):
+                if not rho.overlaps(flint.arb(q)):
+                    wrong.append(f"the spectral radius of A_{n} is {rho.str(12)}, not {target}")
+                elif cp(q) != 0 and cp(-q) != 0:
+                    undecided.append(f"A_{n}: +-{target} is not an eigenvalue, but the enclosure touches it")
         if stated["norm"] is not None and max(norms) != stated["norm"]:
             wrong.append(f"max ||A_i||_inf = {max(norms)}, not {stated['norm']}")
-        if not wrong:
-            return verified(derived, ev)
-        return refuted(derived, ev + wrong, "; ".join(wrong))
+        if wrong:
+            return refuted(derived, ev + wrong, "; ".join(wrong), Method.CERTIFIED)
+        if undecided:
+            return inconclusive(derived, ev + undecided)
+        return verified(derived, ev + ["each stated spectral radius is an exact eigenvalue (up to "
+                                       "sign) and the certified maximum modulus"], Method.CERTIFIED)
