@@ -28,6 +28,7 @@ import flint
 import sympy
 
 from ..core.laurent import to_fmpq
+from .arbeval import arb_value
 
 __all__ = ["NotReducible", "Undecided", "RatFun", "HalfAngle", "Cell", "SignProfile"]
 
@@ -251,7 +252,7 @@ class HalfAngle:
         _, factors = p.factor_squarefree()
         with _precision(self.prec):
             for factor, _mult in factors:
-                z = flint.fmpz_poly(factor.numer().coeffs()) if hasattr(factor, "numer") else factor
+                z = flint.fmpz_poly(factor.numer().coeffs())
                 for r, _m in z.complex_roots():
                     if not r.imag.is_zero():
                         if r.imag.contains(0):
@@ -309,9 +310,7 @@ class _precision:
 
 
 def arb_from_sympy(e) -> flint.arb:
-    """A certified ball for a constant sympy expression built from rationals, pi and
-    elementary functions (no evaluation of strings; the tree is walked)."""
-    from .arbeval import arb_value
+    """A certified ball for a constant sympy expression (the tree is walked)."""
     return arb_value(e, {})
 
 

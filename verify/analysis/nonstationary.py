@@ -12,7 +12,6 @@ order of vanishing of a_i^k - a_i, so sum_k m^{nk} ||S_{a^k} - S_a|| converges i
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import flint
@@ -141,6 +140,7 @@ class LevelScheme:
                kmin: int = 0, max_level: int = 3, boxes: int = 64) -> Decision:
         """Decide lhs REL rhs for every alpha in domain and every level k >= kmin."""
         lhs_h, rhs_h = self.to_h(lhs), self.to_h(rhs)
+        # expanding an equation lets sympy cancel identical terms before the reduction
         diff = sympy.expand(lhs_h - rhs_h) if rel in ("=", "!=") else lhs_h - rhs_h
         if self.is_h_only(lhs_h) and self.is_h_only(rhs_h):
             try:
@@ -166,11 +166,14 @@ class LevelScheme:
             ev.append("lhs - rhs is identically zero")
             return Decision("holds" if ok else "fails", "exact", ev,
                             [] if ok else ["everywhere"])
-        poles = self._poles(ha, f)
+        pole_roots = (ha.sign_profile(RatFun(f.den, flint.fmpq_poly([1]))).roots
+                      if f.den.degree() > 0 else ())
+        poles = [_fmt(ha.h_of_t(r)) for r in pole_roots]
         if poles:
             ev.append("lhs - rhs has poles inside the domain at h = " + ", ".join(poles))
         bad = [c for c in profile.cells if not _rel_ok(c.sign, rel)]
-        zero_inside = [r for r in profile.roots if not self._is_pole(ha, f, r)]
+        with _precision(ha.prec):
+            zero_inside = [r for r in profile.roots if not any(r.overlaps(p) for p in pole_roots)]
         if rel in ("<", ">", "!=") and zero_inside:
             bad_points = [f"h = {_fmt(ha.h_of_t(r))}" for r in zero_inside]
         else:
@@ -185,7 +188,7 @@ class LevelScheme:
             lo, hi = ha.cell_h(c)
             region.append(f"h in ({_fmt(lo)}, {_fmt(hi)})")
             if counter is None:
-                counter = self._counterexample(ha, c.witness, diff, domain, kmin)
+                counter = self._counterexample(ha, c.witness, f, kmin)
         region += bad_points + [f"pole at h = {p}" for p in poles]
         ev.append("fails for " + "; ".join(region) + " (h = alpha/" + f"{self.m}^k)")
         if domain.lower == domain.upper:
@@ -207,10 +210,10 @@ class LevelScheme:
         with _precision(ha.prec):
             for k in range(kmin, kmin + levels):
                 t = ha.t_of_h(domain.lower / sympy.Integer(self.m) ** k)
-                den = _horner(f.den, t)
+                den = flint.arb_poly(f.den)(t)
                 if den.contains(0):
                     continue
-                v = _horner(f.num, t) / den
+                v = flint.arb_poly(f.num)(t) / den
                 if _certainly(v, rel, False):
                     counter = (f"counterexample: k = {k}, alpha = {domain.lower}: lhs - rhs = "
                                f"{v.str(8, radius=False)} (certified ball {_interval(v)})")
@@ -220,20 +223,10 @@ class LevelScheme:
                   f"h = alpha/{self.m}^k for k < {kmin + levels}")
         return Decision("undecided", "none", ev)
 
-    def _poles(self, ha, f):
-        profile = ha.sign_profile(RatFun(f.den, flint.fmpq_poly([1])))
-        return [_fmt(ha.h_of_t(r)) for r in profile.roots]
-
-    def _is_pole(self, ha, f, root):
-        with _precision(ha.prec):
-            return f.den.degree() > 0 and any(
-                r.overlaps(root) for r in ha.sign_profile(RatFun(f.den, flint.fmpq_poly([1]))).roots)
-
-    def _counterexample(self, ha, t_witness, diff, domain, kmin) -> str:
+    def _counterexample(self, ha, t_witness, f, kmin) -> str:
         h = ha.h_of_t(t_witness)
         with _precision(ha.prec):
-            value = ha.ratfun(diff)
-            v = value.num(t_witness) / value.den(t_witness)
+            v = f.num(t_witness) / f.den(t_witness)
             k = kmin
             alpha = h * self.m ** k
         sign = "> 0" if v > 0 else "< 0"
@@ -292,24 +285,12 @@ class LevelScheme:
         ev.append(f"no asymptotic argument for k > {max_level}: undecided beyond")
         return Decision("undecided", "none", ev)
 
-    # ------------------------------------------------------------ numerics (evidence only)
-    def weights_float(self, alpha, k: int) -> dict[int, float]:
-        h = flint.arb(alpha) / self.m ** k if not isinstance(alpha, flint.arb) else alpha / self.m ** k
-        return {i: float(arb_value(c, {H: h}).mid()) for i, c in self.mask_h.items()}
-
 
 def _certainly(v: flint.arb, rel: str, holds: bool) -> bool:
     nonzero = not v.contains(0)
     if holds:
         return {"<=": v <= 0, "<": v < 0, ">=": v >= 0, ">": v > 0, "=": False, "!=": nonzero}[rel]
     return {"<=": v > 0, "<": v >= 0, ">=": v < 0, ">": v <= 0, "=": nonzero, "!=": False}[rel]
-
-
-def _horner(p: flint.fmpq_poly, t: flint.arb) -> flint.arb:
-    value = flint.arb(0)
-    for c in reversed(p.coeffs()):
-        value = value * t + flint.arb(int(c.p)) / int(c.q)
-    return value
 
 
 def _interval(v: flint.arb) -> str:
@@ -323,35 +304,3 @@ def _short(q: flint.fmpq) -> str:
 
 def _fmt(x: flint.arb) -> str:
     return x.str(10, radius=False) if hasattr(x, "str") else str(x)
-
-
-def subdivide(weights_at_level, arity: int, data: list[float], levels: int, closed=False,
-              start_level: int = 0):
-    """Apply a non-stationary scheme numerically (floats: evidence, never proof).
-
-    weights_at_level(k) -> {mask index: weight}; data is the level-0 sequence (periodic if
-    closed).  Returns the list of sequences at levels 0..levels."""
-    out = [list(data)]
-    p = list(data)
-    for k in range(start_level, start_level + levels):
-        mask = weights_at_level(k)
-        lo, hi = min(mask), max(mask)
-        n = len(p)
-        if closed:
-            q = [0.0] * (arity * n)
-            for i in range(arity * n):
-                s = 0.0
-                for j in range(math.ceil((i - hi) / arity), math.floor((i - lo) / arity) + 1):
-                    s += mask.get(i - arity * j, 0.0) * p[j % n]
-                q[i] = s
-        else:
-            q = []
-            for i in range(arity * 0 + hi, arity * (n - 1) + lo + 1):
-                s = 0.0
-                for j in range(math.ceil((i - hi) / arity), math.floor((i - lo) / arity) + 1):
-                    if 0 <= j < n:
-                        s += mask.get(i - arity * j, 0.0) * p[j]
-                q.append(s)
-        p = q
-        out.append(p)
-    return out

@@ -12,14 +12,16 @@ import flint
 import mpmath
 import sympy
 
-from ...analysis.halfangle import NotReducible, Undecided
+from ...analysis.arbeval import arb_value
+from ...analysis.halfangle import _precision
 from ...analysis.nonstationary import H, RELATIONS, LevelScheme
 from ...analysis.stationary import StationaryAnalysis
 from ...core.expr import parse_expr_safe, ExprError
-from ...core.loader import Z
+from ...core.errors import Where
+from ...core.loader import Z, laurent_terms
 from ...core.scheme import Domain
-from ..base import Kind, bad, fmt, gap, inconclusive, refuted, register, verified
-from ..verdict import Method, Result, Verdict
+from ..base import Kind, bad, gap, inconclusive, refuted, register, verified
+from ..verdict import Method
 
 
 def level_scheme(scheme) -> LevelScheme:
@@ -161,8 +163,6 @@ class LevelSeriesKind(_LevelKind):
                "of": _expr(reader, "of", claim, scheme, required=False),
                "symbol": _expr(reader, "symbol", claim, scheme, required=False, with_z=True),
                "limit_symbol": reader.exact("limit_symbol", required=False, symbols={"z": Z})}
-        if (out["of"] is None) == (out["symbol"] is None and not reader.has("norm")):
-            pass
         out["norm"] = reader.boolean("norm", required=False, default=False)
         if out["of"] is None and not out["norm"]:
             bad(claim, "stated", "give 'of' (an expression) or norm = true (||S_{a^k} - S_a||)")
@@ -204,8 +204,6 @@ class LevelSeriesKind(_LevelKind):
             if bad_rate is not None:
                 return 0, abs(bad_rate.limit), "||S_{a^k} - S_a||", ["a coefficient does not converge"]
             return v, lead, "||S_{a^k} - S_a||", [f"a = lim a^k = {ls.limit_mask(dom)}"]
-        from ...core.loader import laurent_terms
-        from ...core.errors import Where
         terms = laurent_terms(sympy.expand(stated["symbol"]), Where(ctx.claim.file))
         target = {}
         if stated["limit_symbol"] is not None:
@@ -239,8 +237,6 @@ class LevelSymbolKind(_LevelKind):
                 "quotient": _expr(reader, "quotient", claim, scheme, with_z=True)}
 
     def check(self, ctx, stated):
-        from ...core.errors import Where
-        from ...core.loader import laurent_terms
         ls = level_scheme(ctx.scheme)
         dom = _domain(ctx.claim, ctx.scheme)
         left = (stated["symbol"] if stated["symbol"] is not None
@@ -287,8 +283,9 @@ class LevelFactorKind(_LevelKind):
         derived = {"divides": same}
         if same == stated["divides"]:
             return verified(derived, ev)
-        return refuted(derived, ev, "sigma(z) " + ("divides" if same else "does not divide")
-                       + " a^k(z) for any level exactly" if not same else "")
+        correction = ("sigma(z) divides a^k(z) at every level" if same else
+                      "sigma(z) does not divide a^k(z) for any level exactly")
+        return refuted(derived, ev, correction)
 
 
 @register
@@ -341,9 +338,11 @@ class LevelSmoothnessKind(_LevelKind):
 
 def regularity_estimate(ls: LevelScheme, alpha, levels: int, order: int = 5):
     """Numerical Hoelder estimates from the decay of order-th differences (evidence only)."""
-    from ...analysis.arbeval import arb_value
-    from ...analysis.halfangle import _precision
-    mpmath.mp.dps = 40
+    with mpmath.workdps(40):
+        return _regularity_estimate(ls, alpha, levels, order)
+
+
+def _regularity_estimate(ls, alpha, levels, order):
     p = {0: mpmath.mpf(1)}
     maxima = []
     for k in range(levels):
@@ -456,7 +455,6 @@ class MatrixKind(Kind):
                 "norm": reader.exact("norm", required=False, rational=True)}
 
     def check(self, ctx, stated):
-        from ...analysis.halfangle import _precision
         radii, norms, ev = [], [], []
         with _precision(256):
             for n, M in enumerate(stated["matrices"]):
@@ -464,7 +462,7 @@ class MatrixKind(Kind):
                 cp = A.charpoly()
                 roots = flint.fmpz_poly(cp.numer().coeffs()).complex_roots()
                 rho = max((abs(r) for r, _ in roots), key=lambda b: float(b.mid()))
-                rational = [r for r in cp.roots()] if hasattr(cp, "roots") else []
+                rational = cp.roots()
                 norm = max(sum(abs(x) for x in M.row(i)) for i in range(M.rows))
                 radii.append((rho, cp))
                 norms.append(norm)
