@@ -7,7 +7,7 @@ import sympy
 from ...analysis.reproduction import reproduction_degree
 from ...core.laurent import Laurent, to_fmpq
 from ...core.scheme import lagrange_function
-from ..base import Kind, bad, discrepancy, fmt, rat, refuted, register, verified
+from ..base import Kind, bad, discrepancy, fmt, refuted, register, verified
 
 X = sympy.Symbol("x")
 

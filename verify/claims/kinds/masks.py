@@ -7,7 +7,7 @@ import sympy
 from ...core.laurent import Laurent, to_fmpq
 from ...core.loader import ValueReader
 from ..base import (Kind, bad, discrepancy, fmt, matches, rat, refuted, register, verified)
-from ..verdict import Method, Result, Verdict
+from ..verdict import Result
 
 
 def _difference_order(reader, claim):
