@@ -80,6 +80,56 @@ def _figure(scheme, at):
     return fig, title, caption
 
 
+def exponent_profiles(audit) -> list[tuple]:
+    """(claim, derived) of every optimality claim whose derivation sampled the exponent."""
+    return [(o.claim, o.result.derived) for o in audit.outcomes
+            if o.claim.kind == "optimal-parameter" and o.result.derived.get("profile")]
+
+
+def _exponent_figure(claim, derived):
+    """Rioul's exponent against the parameter: certified enclosures at the sampled values and
+    the pieces on which the covering bounds it by the value at the claimed optimum."""
+    from matplotlib.figure import Figure
+    name = claim.stated["parameter"]
+    value = claim.stated["value"]
+    rows = [(float(_fraction(t)), float(lo), float(hi)) for t, lo, hi in derived["profile"]]
+    xs = [r[0] for r in rows]
+    fig = Figure(figsize=(6.5, 2.8))
+    ax = fig.add_subplot()
+    ax.vlines(xs, [r[1] for r in rows], [r[2] for r in rows], color="#1565c0", lw=2)
+    ax.plot(xs, [(r[1] + r[2]) / 2 for r in rows], ".", color="#1565c0", ms=3,
+            label="certified enclosure at a sampled value")
+    best = next((r for r in rows if abs(r[0] - float(_fraction(str(value)))) < 1e-15), None)
+    covering = derived.get("covering") or {}
+    if best is not None:
+        ax.axhline(best[2], color="#c62828", lw=0.8, ls="--",
+                   label=f"exponent at {name} = {value}")
+        for lo, hi, *_ in covering.get("pieces", ()):
+            ax.axvspan(float(_fraction(lo)), float(_fraction(hi)), color="#2e7d32", alpha=0.08, lw=0)
+        for lo, hi in covering.get("not_covered", ()):
+            ax.axvspan(float(_fraction(lo)), float(_fraction(hi)), color="#ef6c00", alpha=0.25, lw=0)
+    ax.axvline(float(_fraction(str(value))), color="#c62828", lw=0.6)
+    ax.grid(True, lw=0.3)
+    ax.set_xlabel(name)
+    ax.set_ylabel("Hoelder exponent")
+    ax.legend(loc="best", fontsize=7, frameon=False)
+    ax.set_title(f"{claim.id}: Rioul's Hoelder exponent against {name}")
+    fig.tight_layout()
+    pieces = len(covering.get("pieces", ()))
+    title = f"Hoelder exponent against {name} ({claim.id})"
+    caption = (f"Certified enclosures of Rioul's exponent at {len(rows)} parameter values (bars); "
+               f"shaded green: {pieces} piece(s) on which the exponent is certified not to exceed "
+               f"its value at {name} = {value} (dashed)"
+               + ("; orange: pieces the covering did not close" if covering.get("not_covered") else "")
+               + ". Plotted in floating point from the certified values.")
+    return fig, title, caption
+
+
+def _fraction(text: str):
+    from fractions import Fraction
+    return Fraction(text)
+
+
 def _render(audit, problems, save):
     from matplotlib import rc_context
     out = []
@@ -96,6 +146,13 @@ def _render(audit, problems, save):
             continue                      # not an exact stationary mask: nothing to draw
         except (ValueError, ArithmeticError) as err:
             problems.append(f"{paper.file}: figure of scheme {key} skipped: {err}")
+    for n, (claim, derived) in enumerate(exponent_profiles(audit), start=len(out) + 1):
+        try:
+            with rc_context(_RC):
+                fig, title, caption = _exponent_figure(claim, derived)
+                out.append(dict(save(fig, n), title=title, caption=caption))
+        except (ValueError, ArithmeticError, KeyError, ZeroDivisionError) as err:
+            problems.append(f"{paper.file}: exponent figure of claim {claim.id} skipped: {err}")
     return out
 
 
@@ -116,7 +173,7 @@ def pdf_figures(audit, folder: Path, problems: list[str]) -> list[dict]:
     stem = report_name(audit.paper.id)
 
     def save(fig, n):
-        rel = f"figures/{stem}-limit-{n}.pdf"
+        rel = f"figures/{stem}-figure-{n}.pdf"
         (Path(folder) / "figures").mkdir(parents=True, exist_ok=True)
         fig.savefig(Path(folder) / rel, format="pdf", metadata={"CreationDate": None})
         return {"pdf": rel}

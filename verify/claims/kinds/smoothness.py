@@ -1,6 +1,7 @@
 """Claims about norms of difference schemes, contractivity, convergence and C^k."""
 from __future__ import annotations
 
+import math
 import operator
 
 import flint
@@ -10,6 +11,7 @@ import sympy
 from ..base import (Kind, bad, discrepancy, fmt, gap, inconclusive, matches, rat, refuted,
                     register, verified)
 from ..verdict import Method
+from ...core.laurent import to_fmpq
 
 RELATIONS = {"< 1": operator.lt, "<= 1": operator.le, "> 1": operator.gt, ">= 1": operator.ge}
 BUDGET_HINT = ("raise the budget (--max-steps for ||((1/m) S_n)^L||, --max-word-length for "
@@ -322,14 +324,16 @@ class NotSmoothKind(Kind):
 class OptimalParameterKind(Kind):
     """'The parameter value p gives the highest smoothness in the family.'
 
-    Deciding optimality needs the smoothness as a function of the parameter, certified
-    over the whole range; this version derives the certified class at the claimed value
-    and at the stated comparison values, and says so when that does not decide.
+    Rioul's Hoelder exponent at p is certified, sampled over the range (the profile drawn in
+    the report), and bounded above by alpha(p) on a covering of the whole range
+    (verify.analysis.optimality: exact sign tests of det(r I -+ T_w(t)) piece by piece).
     """
     name = "optimal-parameter"
     summary = "a parameter value that maximises the smoothness of a family"
     needs_instance = False
     free_parameters_allowed = True
+
+    SAMPLES = 16            # equally spaced interior points of the range, for the profile
 
     def parse(self, reader, claim, scheme, paper):
         name = reader.string("parameter")
@@ -345,41 +349,173 @@ class OptimalParameterKind(Kind):
             bad(claim, "domain", f"only the varied parameter {name} may have a range")
         value = reader.exact("value", rational=True)
         others = reader.exact_list("compare_with", required=False, rational=True) or []
-        if name in claim.domain:       # sample the claimed range too: 8 equally spaced points
+        samples = []
+        if name in claim.domain:
             d = claim.domain[name]
             if not (d.lower.is_Rational and d.upper.is_Rational):
                 bad(claim, f"domain.{name}", "the comparison range needs rational ends")
-            others = others + [d.lower + (d.upper - d.lower) * sympy.Rational(j, 9) for j in range(1, 9)]
+            if not d.contains(value):
+                bad(claim, "stated.value", f"{value} is not in the claimed range {d}")
+            n = self.SAMPLES + 1
+            samples = [d.lower + (d.upper - d.lower) * sympy.Rational(j, n) for j in range(1, n)]
         for field, v in [("value", value)] + [(f"compare_with[{i}]", o) for i, o in enumerate(others)]:
             dom = scheme.parameters[name].domain
             if not v.is_number or (dom is not None and not dom.contains(v)):
                 bad(claim, f"stated.{field}", f"{v} is not a number in the parameter's domain {dom}")
-        return {"parameter": name, "value": value, "others": others}
+        return {"parameter": name, "value": value, "others": others, "samples": samples}
 
     def check(self, ctx, stated):
-        name = stated["parameter"]
+        name, p = stated["parameter"], stated["value"]
         fixed = dict(ctx.claim.at)       # the family's other parameters, if any
-        evidence, info = [], {}
-        for v in [stated["value"]] + list(stated["others"]):
+        evidence, info, profile = [], {}, []
+        points = sorted(set([p] + list(stated["others"]) + list(stated["samples"])))
+        exponents = {}
+        for v in points:
             an = ctx.analysis(ctx.claim.scheme, {**fixed, name: v})
-            c = an.smoothness.certified_class
-            line = f"at {name} = {v}: certified C^{c}"
-            record = {"certified_class": c}
+            record = {"certified_class": an.smoothness.certified_class}
             if an.factors:
                 h = an.holder
-                line += (f"; Hoelder exponent (Rioul) in [{h.lower.lower()}, {h.upper.upper()}]"
-                         + (f" = {h.exact_form}" if h.exact_form is not None else ""))
+                exponents[v] = (h, an.interpolating is not None)
+                profile.append([str(v), _round_down(h.lower), _round_up(h.upper)])
                 record["holder"] = [str(h.lower.lower()), str(h.upper.upper())]
-            info[f"{name}={v}"] = record
-            evidence.append(line)
-        best = info[f"{name}={stated['value']}"].get("holder")
-        better = [key for key, rec in info.items() if best and rec.get("holder")
-                  and flint.arb(rec["holder"][0]) > flint.arb(best[1])]
+            if v == p or v in stated["others"]:
+                info[f"{name}={v}"] = record
+                line = f"at {name} = {v}: certified C^{record['certified_class']}"
+                if v in exponents:
+                    h = exponents[v][0]
+                    line += (f"; Hoelder exponent (Rioul) in [{h.lower.lower()}, {h.upper.upper()}]"
+                             + (f" = {h.exact_form}" if h.exact_form is not None else ""))
+                evidence.append(line)
+        if profile:
+            info["profile"] = profile
+        if p not in exponents:
+            return inconclusive(info, evidence + [f"the scheme at {name} = {p} has no smoothing "
+                                                  "factor: it has no Hoelder exponent to compare"])
+        h_p, interp_p = exponents[p]
+        better = [v for v, (h, _) in exponents.items() if h.lower > h_p.upper]
         if better:
-            evidence.append("certified larger Rioul exponents than at the claimed value: " + ", ".join(better)
-                            + "; a larger true exponent at the claimed value would need unstable shifts")
-            return gap(info, evidence, f"{better[0]} is smoother by Rioul's exponent", Method.CERTIFIED)
-        evidence.append("optimality over the whole parameter range needs the regularity certified "
-                        "on a covering of the range, which this version does not do; the values "
-                        "above are certified at sample points only")
-        return inconclusive(info, evidence)
+            v = max(better, key=lambda x: exponents[x][0].lower)
+            h, interp = exponents[v]
+            evidence.append(f"certified larger Rioul exponents than at the claimed value at {name} = "
+                            + ", ".join(str(x) for x in better) + f"; the largest at {name} = {v}: "
+                            f"[{h.lower.lower()}, {h.upper.upper()}]")
+            correction = f"{name} = {v} is smoother by Rioul's exponent"
+            if interp and interp_p:
+                evidence.append("both schemes are interpolatory, so their basic limit functions have "
+                                "stable shifts and Rioul's exponents are their Hoelder exponents")
+                return refuted(info, evidence, correction, Method.CERTIFIED)
+            evidence.append("a larger true exponent at the claimed value would need unstable shifts")
+            return gap(info, evidence, correction, Method.CERTIFIED)
+        if name not in ctx.claim.domain:
+            return inconclusive(info, evidence + ["optimality needs a parameter range: give the claim "
+                                                  "a domain to cover"])
+        return self._cover(ctx, stated, info, evidence, h_p)
+
+    def _cover(self, ctx, stated, info, evidence, h_p):
+        from ...analysis.families import PolyLaurent
+        from ...analysis.optimality import cover_optimality, interpolatory_family, smoother_point
+        name, p = stated["parameter"], stated["value"]
+        scheme = ctx.paper.schemes[ctx.claim.scheme]
+        dom = ctx.claim.domain[name]
+        try:
+            family = PolyLaurent.from_scheme(scheme, name, ctx.claim.at)
+        except ValueError as err:
+            return inconclusive(info, evidence + [f"{err}: the covering needs a mask polynomial in "
+                                                  f"{name}"])
+        cover = cover_optimality(family, scheme.arity, to_fmpq(p), h_p, to_fmpq(dom.lower),
+                                 to_fmpq(dom.upper), dom.lower_closed, dom.upper_closed)
+        info["covering"] = {
+            "factors": cover.factors,
+            "target_rho": str(cover.target) if cover.target is not None else None,
+            "pieces": [[str(lo), str(hi), "".join(map(str, w)), "+" if s > 0 else "-"]
+                       for lo, hi, w, s in cover.pieces],
+            "not_covered": [[str(lo), str(hi)] for lo, hi, _ in cover.failed],
+            "special_points": [[str(t), str(h.lower.lower()), str(h.upper.upper())]
+                               for t, h, _ in cover.special]}
+        n, m = cover.factors, scheme.arity
+        where = f"{name} in {dom}"
+        evidence.append(
+            f"covering of {where}: (1+...+z^{m - 1})^{n} divides the symbol for every {name}; "
+            f"with rho_p = {m}^({n - 1} - alpha(p))"
+            + (f" = {cover.target}" if cover.target is not None else " (bounded above)")
+            + f", {len(cover.pieces)} piece(s) where a word w has a real eigenvalue of T_w of "
+            "modulus >= rho_p^|w| for every parameter value (exact Sturm sign tests), so "
+            "alpha <= alpha(p) there: " + "; ".join(
+                f"[{lo}, {hi}] by w = {''.join(map(str, w))}" for lo, hi, w, _ in cover.pieces[:6])
+            + (" ..." if len(cover.pieces) > 6 else ""))
+        for t, h, below in cover.special:
+            evidence.append(f"{name} = {t} gains a smoothing factor; its exponent, in "
+                            f"[{h.lower.lower()}, {h.upper.upper()}], is "
+                            + ("not above alpha(p)" if below else "not certified below alpha(p)"))
+        interpolatory = interpolatory_family(family, m)
+        if cover.complete:
+            method = Method.EXACT if cover.target is not None else Method.CERTIFIED
+            extent = _optimality_extent(family, m, p, h_p, dom, scheme.parameters[name].domain)
+            if extent is not None:
+                info["certified_range"] = [str(extent[0]), str(extent[1])]
+                evidence.append(f"beyond the claimed range, the same covering holds for {name} in "
+                                f"[{extent[0]}, {extent[1]}] (widened until a piece fails or "
+                                f"{EXTENT_DOUBLINGS} doublings)")
+            if interpolatory:
+                evidence.append(f"the family is interpolatory for every {name}: stable shifts, so "
+                                "Rioul's exponent is the Hoelder exponent of every member")
+                return verified(info, evidence, method)
+            return gap(info, evidence + [
+                f"Rioul's exponent is largest at {name} = {p}; that the true Hoelder exponents "
+                "are too needs stable shifts, which the argument does not establish"],
+                None, method)
+        found = smoother_point(family, m, h_p, cover.failed)
+        if found is not None:
+            t, h = found
+            info["counterexample"] = {name: str(t), "holder": [str(h.lower.lower()), str(h.upper.upper())]}
+            evidence.append(f"at {name} = {t} (an uncovered piece) Rioul's exponent is in "
+                            f"[{h.lower.lower()}, {h.upper.upper()}], above alpha(p)")
+            correction = f"{name} = {t} is smoother by Rioul's exponent"
+            if interpolatory:
+                return refuted(info, evidence, correction, Method.CERTIFIED)
+            return gap(info, evidence, correction, Method.CERTIFIED)
+        left = ", ".join(f"({lo}, {hi})" for lo, hi, _ in cover.failed[:4])
+        reasons = [f"not covered: {left}" + (" ..." if len(cover.failed) > 4 else "")] if cover.failed else []
+        if cover.irrational_special:
+            reasons.append(f"{cover.irrational_special} irrational parameter value(s) gain a smoothing "
+                           "factor and are not checked")
+        return inconclusive(info, evidence + reasons + [
+            "finer pieces or longer words (verify.analysis.optimality) may close the covering; "
+            "an exponent maximum that no single word attains on a side of p cannot be closed this way"])
+
+
+EXTENT_DOUBLINGS = 3
+
+
+def _optimality_extent(family, m, p, h_p, dom, parameter_domain):
+    """The widest [lo, hi] (distance to p doubled at most EXTENT_DOUBLINGS times on each side,
+    kept inside the parameter's own domain) on which the covering still closes, or None."""
+    from ...analysis.optimality import cover_optimality
+    p, lo, hi = to_fmpq(p), to_fmpq(dom.lower), to_fmpq(dom.upper)
+    bounds = (None, None)
+    if parameter_domain is not None and parameter_domain.lower.is_Rational \
+            and parameter_domain.upper.is_Rational:
+        bounds = (to_fmpq(parameter_domain.lower), to_fmpq(parameter_domain.upper))
+    for side in (-1, 1):
+        end = lo if side < 0 else hi
+        for _ in range(EXTENT_DOUBLINGS):
+            wider = p + (end - p) * 2
+            limit = bounds[0] if side < 0 else bounds[1]
+            if limit is not None and (wider < limit if side < 0 else wider > limit):
+                break                     # outside the parameter's domain (its ends excluded)
+            piece = (wider, end) if side < 0 else (end, wider)
+            if not cover_optimality(family, m, p, h_p, *piece, True, True).complete:
+                break
+            end = wider
+        lo, hi = (end, hi) if side < 0 else (lo, end)
+    if (lo, hi) == (to_fmpq(dom.lower), to_fmpq(dom.upper)):
+        return None
+    return lo, hi
+
+
+def _round_down(ball: flint.arb) -> str:
+    return str(math.floor(float(ball.lower()) * 10 ** 6 - 1) / 10 ** 6)
+
+
+def _round_up(ball: flint.arb) -> str:
+    return str(math.ceil(float(ball.upper()) * 10 ** 6 + 1) / 10 ** 6)
