@@ -1,5 +1,7 @@
 """Benchmark (not a test): certify C^2 of Weissman's 6-point family for every theta in
-(0, 0.02) (issue 6 target: <= 30 s), and the widest range the same method reaches."""
+(0, 0.02) (issue 6 target: <= 30 s), and the widest range the same method reaches; then the
+optimality coverings of the two ternary families of Ko-Lee-Yoon (2007), on the claimed
+ranges and on [-1, 1]."""
 from __future__ import annotations
 
 import sys
@@ -12,6 +14,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from verify.analysis.families import PolyLaurent, certify_smoothness_range  # noqa: E402
+from verify.analysis.optimality import cover_optimality, exponent_at  # noqa: E402
 from verify.core.loader import load_paper  # noqa: E402
 
 
@@ -25,6 +28,20 @@ def main() -> int:
         print(f"C^2 on ({flint.fmpq(*lo)}, {flint.fmpq(*hi)}): {seconds:.3f} s, "
               f"{r.intervals_examined} pieces examined; certified {[(str(a), str(b)) for a, b in r.merged()]}"
               + ("" if r.complete else f"; {len(r.failed)} pieces not certified"))
+    paper = load_paper(ROOT / "schemes" / "ko2007.toml")
+    for key, name, value, ranges in [("hassan3", "a", (-1, 15), [((-1, 9), (0, 1)), ((-1, 1), (1, 1))]),
+                                     ("hassan4", "mu", (1, 11), [((1, 15), (1, 9)), ((-1, 1), (1, 1))])]:
+        scheme = paper.schemes[key]
+        family = PolyLaurent.from_scheme(scheme, name)
+        for lo, hi in ranges:
+            start = time.perf_counter()
+            h = exponent_at(family, scheme.arity, flint.fmpq(*value))
+            c = cover_optimality(family, scheme.arity, flint.fmpq(*value), h, flint.fmpq(*lo),
+                                 flint.fmpq(*hi), False, False)
+            seconds = time.perf_counter() - start
+            print(f"optimality of {key} {name} = {flint.fmpq(*value)} on ({flint.fmpq(*lo)}, "
+                  f"{flint.fmpq(*hi)}): {seconds:.3f} s, {c.intervals_examined} pieces examined, "
+                  + ("covered" if c.complete else f"{len(c.failed)} pieces not covered"))
     return 0
 
 

@@ -408,3 +408,27 @@ def test_analyze_family_bad_input(capsys, extra, fragment):
     rc = main(["analyze", "--arity", "2", "--mask", "[w, 1, w]"] + extra)
     err = capsys.readouterr().err
     assert rc == 2 and fragment in err and len(err.strip().splitlines()) == 1
+
+
+FOUR_POINT = ["analyze", "--arity", "2", "--lowest", "-3", "--mask", "[-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w]",
+              "--parameter", "w", "--interval", "(0, 1/8)"]
+
+
+def test_analyze_optimum_certifies_the_smoothest_four_point_scheme(capsys):
+    rc = main(FOUR_POINT + ["--optimum", "1/16"])
+    out = capsys.readouterr().out
+    assert rc == 0 and "certified: no w in (0, 1/8) has a larger exponent than w = 1/16" in out
+    rc = main(FOUR_POINT + ["--optimum", "1/20"])
+    assert rc == 0 and "not optimal: at w = 1/16" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("extra, fragment", [
+    (["--optimum", "1/16"], "--optimum needs --parameter and --interval"),
+    (["--parameter", "w", "--interval", "(0, 1/8)", "--optimum", "1/2"], "is not a rational number in"),
+    (["--parameter", "w", "--interval", "(0, 1/8)", "--optimum", "pi/30"], "is not a rational number in"),
+    (["--parameter", "w", "--interval", "(0, 1/8)", "--optimum", "1/"], "--optimum"),
+])
+def test_analyze_optimum_bad_input(capsys, extra, fragment):
+    rc = main(["analyze", "--arity", "2", "--mask", "[w, 1, w]"] + extra)
+    err = capsys.readouterr().err
+    assert rc == 2 and fragment in err and len(err.strip().splitlines()) == 1

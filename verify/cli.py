@@ -84,7 +84,7 @@ def build_parser() -> argparse.ArgumentParser:
                                     '"[-1, 0, 9, 16, 9, 0, -1]/16"   |   analyze --arity 2 '
                                     '--mask "(1 + z)^4/(8*z^2)"   |   analyze --arity 2 --lowest -3 '
                                     '--mask "[-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w]" --parameter w '
-                                    '--interval "(0, 1/8)"')
+                                    '--interval "(0, 1/8)" [--optimum 1/16]')
     analyze.add_argument("--arity", type=int, required=True, metavar="M", help="arity m >= 2")
     analyze.add_argument("--mask", required=True, metavar="EXPR",
                          help="a coefficient list such as \"[1, 3, 3, 1]/4\" (with --lowest) "
@@ -96,6 +96,10 @@ def build_parser() -> argparse.ArgumentParser:
     analyze.add_argument("--interval", metavar="RANGE",
                          help="parameter range such as \"(0, 1/50)\": prints the certified "
                               "smoothness range of the family")
+    analyze.add_argument("--optimum", metavar="VALUE",
+                         help="with --parameter and --interval: decide whether Rioul's Hoelder "
+                              "exponent is largest at this parameter value (certified covering "
+                              "of the interval) instead of the smoothness range")
     analyze.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks")
     _add_budget(analyze)
 
@@ -263,11 +267,17 @@ def cmd_kinds(args) -> int:
 
 def cmd_analyze(args) -> int:
     from .core.errors import InputError, Where
-    from .render.analysis_text import analyze_text, family_text
+    from .render.analysis_text import analyze_text, family_text, optimum_text
     if (args.parameter is None) != (args.interval is None):
         raise InputError(Where("command line", field="--parameter"),
                          "give --parameter and --interval together")
-    if args.parameter is not None:
+    if args.optimum is not None:
+        if args.parameter is None:
+            raise InputError(Where("command line", field="--optimum"),
+                             "--optimum needs --parameter and --interval")
+        print(optimum_text(args.arity, args.mask, args.lowest, args.parameter, args.interval,
+                           args.optimum))
+    elif args.parameter is not None:
         print(family_text(args.arity, args.mask, args.lowest, args.parameter, args.interval,
                           _budget(args)))
     else:

@@ -221,3 +221,38 @@ def test_wrong_attached_support_formula_is_refuted(tmp_path):
 def test_holder_value_above_rioul_is_a_gap(tmp_path):
     # Rioul's value is only a lower bound without stability: a larger stated value is not refuted
     assert verdict(tmp_path, claim("holder-exponent", '{ value = { approx = "2.5" } }')).verdict.value == "gap"
+
+
+def optimal(value, domain='{ w = "(0, 1/8)" }', compare=""):
+    extra = f"domain = {domain}" if domain else ""
+    return claim("optimal-parameter", f'{{ parameter = "w", value = "{value}"{compare} }}', "fam", extra)
+
+
+def test_optimal_parameter_of_the_four_point_family(tmp_path):
+    """w = 1/16 is the smoothest 4-point scheme (Hoelder exponent 2, Daubechies-Lagarias)."""
+    r = verdict(tmp_path, optimal("1/16"))
+    assert r.verdict.value == "verified" and r.method.value == "exact"
+    assert r.derived["covering"]["not_covered"] == []
+    assert r.derived["covering"]["special_points"][0][0] == "1/16"
+    ts = [row[0] for row in r.derived["profile"]]
+    assert "1/16" in ts and len(ts) >= 16
+    assert all(float(lo) <= 2 + 1e-9 for _, lo, _ in r.derived["profile"])
+
+
+def test_wrong_optimal_parameter_is_refuted_with_a_smoother_value(tmp_path):
+    r = verdict(tmp_path, optimal("1/20", compare=', compare_with = ["1/16"]'))
+    assert r.verdict.value == "refuted" and "w = 1/16" in r.correction
+    r = verdict(tmp_path, optimal("3/64"))      # the samples alone need not hit 1/16
+    assert r.verdict.value == "refuted"
+
+
+def test_optimal_parameter_without_a_range_is_inconclusive(tmp_path):
+    r = verdict(tmp_path, optimal("1/16", domain=None))
+    assert r.verdict.value == "inconclusive"
+    assert any("domain" in e for e in r.evidence)
+
+
+def test_optimal_parameter_outside_its_range_is_a_claim_error(tmp_path):
+    from verify.core.errors import InputError
+    with pytest.raises(InputError, match="not in the claimed range"):
+        verdict(tmp_path, optimal("1/4"))

@@ -43,11 +43,22 @@ def test_figures_are_inline_svg_labelled_as_approximations_and_deterministic(fix
     problems = []
     figs = paper_figures(fixture_audit, problems)
     assert not problems
-    assert len(figs) == len(instances(fixture_audit.paper)) == 1
+    assert len(instances(fixture_audit.paper)) == 1
+    assert len(figs) == 2                        # the limit function and the exponent profile
     svg = figs[0]["svg"]
     assert svg.startswith("<svg") and "<?xml" not in svg and "DOCTYPE" not in svg
     assert "approximat" in figs[0]["title"].lower() and "not a certified" in figs[0]["caption"]
     assert paper_figures(fixture_audit, []) == figs
+
+
+def test_optimality_claims_get_an_exponent_figure_from_their_derivation(fixture_audit):
+    figs = paper_figures(fixture_audit, [])
+    exponent = [f for f in figs if f["title"].startswith("Hoelder exponent against w")]
+    assert len(exponent) == 1
+    assert exponent[0]["svg"].startswith("<svg")
+    caption = exponent[0]["caption"]
+    assert "Certified enclosures" in caption and "w = 1/16" in caption
+    assert "floating point" in caption                       # says what the drawing is
 
 
 def test_parametric_scheme_without_values_gets_no_figure(tmp_path):

@@ -268,8 +268,14 @@ def interpolatory_family(a: PolyLaurent, m: int) -> bool:
     return False
 
 
-def smoother_point(a: PolyLaurent, m: int, alpha_p: HolderExponent, pieces, tries: int = 6):
-    """(t, exponent) with alpha(t) > alpha(p) certified, among the midpoints of pieces; or None."""
+def smoother_point(a: PolyLaurent, m: int, alpha_p: HolderExponent, cover: OptimalityCovering,
+                   tries: int = 6):
+    """(t, exponent) with alpha(t) > alpha(p) certified: a special value of the covering, or
+    the midpoint of one of the pieces it did not close; None if none is found."""
+    for t, h, _ in cover.special:
+        if h.lower > alpha_p.upper:
+            return t, h
+    pieces = cover.failed
     if not pieces:
         return None
     step = max(1, len(pieces) // tries)

@@ -147,3 +147,63 @@ def analyze_text(arity: int, text: str, lowest: int | None, budget: Budget) -> s
     out.append("Approximation order: " + (str(order) if order is not None
                                           else "not derived (convergence not certified)"))
     return "\n".join(out)
+
+
+def optimum_text(arity: int, text: str, lowest: int | None, name: str, interval: str,
+                 value: str, samples: int = 8) -> str:
+    """Is Rioul's Hoelder exponent of the family largest at ``value`` over the interval?"""
+    from ..analysis.optimality import (cover_optimality, exponent_at, interpolatory_family,
+                                       smoother_point)
+    from ..core.loader import parse_domain
+    if arity < 2:
+        raise InputError(Where("command line", field="--arity"), f"arity must be >= 2, got {arity}")
+    family = parse_family(text, lowest, name)
+    where = Where("command line", field="--optimum")
+    dom = parse_domain(interval, Where("command line", field="--interval"))
+    if not (dom.lower.is_Rational and dom.upper.is_Rational):
+        raise InputError(Where("command line", field="--interval"), "the interval needs rational ends")
+    try:
+        p = parse_expr_safe(value, {})
+    except ExprError as err:
+        raise InputError(where, str(err)) from None
+    if not p.is_Rational or not dom.contains(p):
+        raise InputError(where, f"{value!r} is not a rational number in {dom}")
+    lo, hi, p = to_fmpq(dom.lower), to_fmpq(dom.upper), to_fmpq(p)
+    try:
+        h_p = exponent_at(family, arity, p)
+    except ValueError as err:
+        return f"{name} = {p}: no Hoelder exponent ({err})"
+    out = [f"Rioul's Hoelder exponent against {name} over {dom} (arity {arity})",
+           f"  at {name} = {p}: [{h_p.lower.lower()}, {h_p.upper.upper()}]"
+           + (f" = {h_p.exact_form}" if h_p.exact_form is not None else "")]
+    for j in range(1, samples + 1):
+        t = lo + (hi - lo) * j / (samples + 1)
+        try:
+            h = exponent_at(family, arity, t)
+            out.append(f"  at {name} = {t}: [{h.lower.lower()}, {h.upper.upper()}]")
+        except ValueError as err:
+            out.append(f"  at {name} = {t}: no Hoelder exponent ({err})")
+    cover = cover_optimality(family, arity, p, h_p, lo, hi, dom.lower_closed, dom.upper_closed)
+    out.append(f"  covering ({cover.factors} smoothing factor(s) for every {name}; exact sign tests): "
+               + ("; ".join(f"alpha <= alpha({p}) on [{a}, {b}] by the word {''.join(map(str, w))}"
+                            for a, b, w, _ in cover.pieces[:8]) or "no piece closed")
+               + (" ..." if len(cover.pieces) > 8 else ""))
+    for t, h, below in cover.special:
+        out.append(f"  {name} = {t} gains a smoothing factor: exponent in "
+                   f"[{h.lower.lower()}, {h.upper.upper()}]" + ("" if below else ", not shown <= alpha(p)"))
+    if cover.complete:
+        stable = interpolatory_family(family, arity)
+        out.append(f"  certified: no {name} in {dom} has a larger exponent than {name} = {p}"
+                   + ("" if stable else " (Rioul's exponent; the family is not interpolatory, so "
+                                        "stable shifts are not established)"))
+        return "\n".join(out)
+    found = smoother_point(family, arity, h_p, cover)
+    if found is not None:
+        t, h = found
+        out.append(f"  not optimal: at {name} = {t} the exponent is in [{h.lower.lower()}, "
+                   f"{h.upper.upper()}] (certified)")
+    else:
+        out.append("  not decided: pieces not covered: "
+                   + ", ".join(f"[{a}, {b}]" for a, b, _ in cover.failed[:6])
+                   + (" ..." if len(cover.failed) > 6 else ""))
+    return "\n".join(out)

@@ -11,6 +11,7 @@ import sympy
 from ..base import (Kind, bad, discrepancy, fmt, gap, inconclusive, matches, rat, refuted,
                     register, verified)
 from ..verdict import Method
+from ...analysis.stationary import StationaryAnalysis
 from ...core.laurent import to_fmpq
 
 RELATIONS = {"< 1": operator.lt, "<= 1": operator.le, "> 1": operator.gt, ">= 1": operator.ge}
@@ -22,7 +23,6 @@ def _range_result(ctx, k: int):
     """C^k for every parameter value of a range: exact Sturm certification piece by piece."""
     import flint
     from ...analysis.families import PolyLaurent, certify_smoothness_range
-    from ...core.laurent import to_fmpq
     (name, dom), = ctx.claim.domain.items()
     scheme = ctx.scheme
     try:
@@ -67,7 +67,6 @@ def _range_result(ctx, k: int):
 def _widest_certified(family, scheme, k, lo, hi, dom, steps, name):
     """How far the certified range extends beyond each end of the claimed one (half its width)."""
     from ...analysis.families import certify_smoothness_range
-    from ...core.laurent import to_fmpq
     width = hi - lo
     outer_lo, outer_hi = lo - width / 2, hi + width / 2
     pdom = scheme.parameters[name].domain
@@ -370,8 +369,13 @@ class OptimalParameterKind(Kind):
         evidence, info, profile = [], {}, []
         points = sorted(set([p] + list(stated["others"]) + list(stated["samples"])))
         exponents = {}
+        scheme = ctx.paper.schemes[ctx.claim.scheme]
         for v in points:
-            an = ctx.analysis(ctx.claim.scheme, {**fixed, name: v})
+            values = {**fixed, name: v}
+            if v == p or v in stated["others"]:
+                an = ctx.analysis(ctx.claim.scheme, values)
+            else:       # profile samples: not schemes the paper names, so not in the facts
+                an = StationaryAnalysis(scheme.laurent(values), scheme.arity, ctx.budget)
             record = {"certified_class": an.smoothness.certified_class}
             if an.factors:
                 h = an.holder
@@ -438,15 +442,16 @@ class OptimalParameterKind(Kind):
             f"covering of {where}: (1+...+z^{m - 1})^{n} divides the symbol for every {name}; "
             f"with rho_p = {m}^({n - 1} - alpha(p))"
             + (f" = {cover.target}" if cover.target is not None else " (bounded above)")
-            + f", {len(cover.pieces)} piece(s) where a word w has a real eigenvalue of T_w of "
-            "modulus >= rho_p^|w| for every parameter value (exact Sturm sign tests), so "
-            "alpha <= alpha(p) there: " + "; ".join(
-                f"[{lo}, {hi}] by w = {''.join(map(str, w))}" for lo, hi, w, _ in cover.pieces[:6])
+            + f", {len(cover.pieces)} piece(s) where a product T_u of transition matrices has a "
+            "real eigenvalue of modulus >= rho_p^|u| for every parameter value (exact Sturm sign "
+            "tests), so alpha <= alpha(p) there: " + "; ".join(
+                f"[{lo}, {hi}] by u = {''.join(map(str, u))}" for lo, hi, u, _ in cover.pieces[:6])
             + (" ..." if len(cover.pieces) > 6 else ""))
         for t, h, below in cover.special:
-            evidence.append(f"{name} = {t} gains a smoothing factor; its exponent, in "
-                            f"[{h.lower.lower()}, {h.upper.upper()}], is "
-                            + ("not above alpha(p)" if below else "not certified below alpha(p)"))
+            evidence.append(f"{name} = {t} gains a smoothing factor, so the covering leaves it out; "
+                            + ("it is the claimed value" if t == to_fmpq(p) else
+                               f"its exponent, in [{h.lower.lower()}, {h.upper.upper()}], is "
+                               + ("not above alpha(p)" if below else "not certified below alpha(p)")))
         interpolatory = interpolatory_family(family, m)
         if cover.complete:
             method = Method.EXACT if cover.target is not None else Method.CERTIFIED
@@ -464,11 +469,11 @@ class OptimalParameterKind(Kind):
                 f"Rioul's exponent is largest at {name} = {p}; that the true Hoelder exponents "
                 "are too needs stable shifts, which the argument does not establish"],
                 None, method)
-        found = smoother_point(family, m, h_p, cover.failed)
+        found = smoother_point(family, m, h_p, cover)
         if found is not None:
             t, h = found
             info["counterexample"] = {name: str(t), "holder": [str(h.lower.lower()), str(h.upper.upper())]}
-            evidence.append(f"at {name} = {t} (an uncovered piece) Rioul's exponent is in "
+            evidence.append(f"at {name} = {t} Rioul's exponent is in "
                             f"[{h.lower.lower()}, {h.upper.upper()}], above alpha(p)")
             correction = f"{name} = {t} is smoother by Rioul's exponent"
             if interpolatory:
