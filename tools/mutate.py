@@ -122,6 +122,18 @@ def value_mutants(value):
     return []
 
 
+def kind_mutants(claim, field, value):
+    """Mutants that stay inside what the kind accepts: an optimum moved by 1/8 of its distance
+    to each end of the claimed range (the generic digit and sign mutants leave the range)."""
+    if claim.kind != "optimal-parameter" or field != "value" or not claim.domain:
+        return []
+    (dom,) = claim.domain.values()
+    v = _exact(value)
+    if v is None:
+        return []
+    return [(f"nudge-{side}", str(v + (end - v) / 8)) for side, end in (("down", dom.lower), ("up", dom.upper))]
+
+
 def leaves(stated, prefix=""):
     """(path, value) of every mutable field; lists of scalars are one leaf."""
     if isinstance(stated, dict) and set(stated) != {"approx"}:
@@ -298,7 +310,7 @@ def run(files, baseline, only=None, budget=None, max_seconds=60.0, out=print):
             if claim.kind == "uncheckable":
                 continue
             for field, value in leaves(claim.stated):
-                for op, new in value_mutants(value):
+                for op, new in value_mutants(value) + kind_mutants(claim, field, value):
                     stated = set_path(claim.stated, field, new)
                     m = Mutant(paper.id, claim.id, field, op, value, new, stated)
                     reason = exclusion(claim.kind, field, op, value, new, claim.stated)

@@ -113,3 +113,12 @@ def test_families_without_factors_or_normalisation_are_not_covered():
 def test_non_interpolatory_family_is_recognised():
     chaikin_like = PolyLaurent({-2: C(0, 1), -1: C(1, -1), 0: C(1, -1), 1: C(0, 1)})
     assert not interpolatory_family(chaikin_like, 2)
+
+
+def test_large_transition_matrices_are_refused_with_the_reason(monkeypatch):
+    import verify.analysis.optimality as optimality
+    monkeypatch.setattr(optimality, "MAX_MATRIX", 2)
+    fam = four_point()
+    h = exponent_at(fam, 2, q(1, 16))
+    cover = optimality.cover_optimality(fam, 2, q(1, 16), h, q(0), q(1, 8), False, False)
+    assert not cover.complete and "transition matrices of size" in cover.failed[0][2]

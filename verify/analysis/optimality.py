@@ -34,6 +34,7 @@ __all__ = ["OptimalityCovering", "generic_factors", "special_points", "transitio
 ZERO = flint.fmpq_poly([])
 ONE = flint.fmpq_poly([1])
 MAX_WORD_LENGTH = 4          # words tried per piece (ternary: 24 cycles up to rotation)
+MAX_MATRIX = 24              # polynomial determinants of larger transition matrices get slow
 
 
 # ----------------------------------------------------------------------------- algebra
@@ -205,6 +206,10 @@ def cover_optimality(a: PolyLaurent, m: int, p, alpha_p: HolderExponent, lo, hi,
         return cover
     b = difference_family(a, m, n)
     mats = transition_family(b, m)
+    if len(mats[0]) > MAX_MATRIX:
+        cover.failed.append((lo, hi, f"transition matrices of size {len(mats[0])} (more than "
+                                     f"{MAX_MATRIX}) are not covered"))
+        return cover
     rho = alpha_p.jsr.exact
     if rho is not None and rho.is_Rational:
         cover.target = to_fmpq(rho) * flint.fmpq(m) ** (n - alpha_p.order)
