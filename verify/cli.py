@@ -195,7 +195,8 @@ def cmd_check(args) -> int:
         audits.append(audit(paper, budget, _progress(args.quiet, paper, done, total),
                             debug=args.debug, max_seconds=args.max_seconds_per_claim))
         done += len(paper.claims)
-    doc = document(audits, budget, timing=not args.no_timing)
+    doc = document(audits, budget, timing=not args.no_timing,
+                   max_seconds_per_claim=args.max_seconds_per_claim)
     counts = doc["summary"]["verdicts"]
     print(f"{doc['summary']['claims']} claims: "
           + ", ".join(f"{v} {n}" for v, n in counts.items() if n))

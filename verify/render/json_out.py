@@ -7,7 +7,7 @@ from typing import Iterable
 
 from .. import __version__
 from ..analysis.stationary import Budget
-from ..claims.engine import PaperAudit
+from ..claims.engine import MAX_SECONDS_PER_CLAIM, PaperAudit
 from ..claims.verdict import Verdict
 
 
@@ -31,7 +31,9 @@ def summary(audits: Iterable[PaperAudit]) -> dict:
             "verdicts": {v.value: counts.get(v.value, 0) for v in Verdict}}
 
 
-def document(audits: list[PaperAudit], budget: Budget, timing: bool = True) -> dict:
+def document(audits: list[PaperAudit], budget: Budget, timing: bool = True,
+             max_seconds_per_claim: float | None = MAX_SECONDS_PER_CLAIM) -> dict:
+    """The JSON record of a run; the budget part says what limits every verdict ran under."""
     papers = []
     for a in sorted(audits, key=lambda a: a.paper.file):
         p = a.paper
@@ -42,7 +44,8 @@ def document(audits: list[PaperAudit], budget: Budget, timing: bool = True) -> d
     return {"tool": {"name": "subdivision-verify", "version": __version__,
                      "budget": {"max_steps": budget.max_steps,
                                 "max_word_length": budget.max_word_length,
-                                "max_class": budget.max_class}},
+                                "max_class": budget.max_class,
+                                "max_seconds_per_claim": max_seconds_per_claim}},
             "papers": papers, "summary": summary(audits)}
 
 
