@@ -2,13 +2,17 @@
 
 For every claim of schemes/*.toml the stated value is perturbed (a digit of a rational, a
 sign, an exponent, two coefficients swapped, an integer moved by one, a flag or relation
-negated) and the single mutated claim is re-checked in-process (loader + engine, nothing
+negated; a claimed optimum moved inside its range) and the single mutated claim is re-checked in-process (loader + engine, nothing
 rewritten on disk).  A mutant that changes the mathematics of a *verified* claim states
 something false, so the engine must not verify it ("killed").  Mutants that cannot be
 required to die are excluded with the reason:
 
-- equivalent: the mutated value is the same exact number as the original;
-- weaker: implied by the original (C^2 -> C^1, 'at least 3' -> 'at least 2');
+- equivalent: the mutated value is the same exact number as the original, or the mutated
+  statement holds by an independent computation (Fractions for norms and sub-mask sums;
+  for level-dependent weights, sympy evalf at 28 sampled (alpha, k): evidence only, which
+  is enough to excuse a mutant, never to verify a claim);
+- weaker: implied by the original (C^2 -> C^1, 'at least 3' -> 'at least 2', a rate
+  O(3^-2k) -> O(3^-k), a constant lower bound lowered);
 - undetermined: a strengthening of an inequality (C^1 -> C^2 may well be true), or a
   mutant of a claim whose original verdict is not 'verified' (a wrong statement can be
   mutated into a right one).
@@ -214,6 +218,13 @@ def exclusion(kind: str, field: str, op: str, original, mutated, stated: dict) -
         return "undetermined: another construction may give a valid mask too"
     if leaf == "relation" and mutated in ("exactly", "at-least"):
         return "undetermined: a different relation"
+    if kind == "level-limit" and leaf == "order" and isinstance(a, int) and isinstance(b, int) and b < a:
+        return "weaker: a lower rate is implied by the original"
+    if kind == "level-relation" and leaf in ("lhs", "rhs") and a is not None and b is not None \
+            and a.is_number and b.is_number and stated.get("relation") in ("<", "<=", ">", ">="):
+        below = stated["relation"] in ("<", "<=")          # lhs below rhs
+        if (leaf == "lhs") == below and b < a or (leaf == "lhs") != below and b > a:
+            return "weaker: a looser constant bound is implied by the original"
     return None
 
 
@@ -239,6 +250,64 @@ def _divided(a: dict, m: int, n: int):
             return None
         a = {i + m - 1: m * c for i, c in q.items() if c}
     return a
+
+
+LEVEL_SAMPLES = [(j, k) for j in range(1, 8) for k in range(4)]   # alpha = j/8 of the range
+
+
+def level_oracle(paper, claim, stated) -> bool | None:
+    """Does a mutated level-relation or level-limit statement hold at sampled (alpha, k)?
+    sympy evalf at 30 digits on the weights' formulas: evidence, not proof, and no engine code
+    beyond the loader.  None when the statement has anything else in it."""
+    import sympy
+    scheme = paper.schemes.get(claim.scheme)
+    if scheme is None or claim.kind not in ("level-relation", "level-limit") \
+            or not getattr(scheme, "weights", None) or len(scheme.parameters) != 1:
+        return None
+    (param,), (dom,) = scheme.parameters.values(), [d for d in claim.domain.values()] or [None]
+    if dom is None:
+        return None
+    names = {n: sympy.Symbol(n) for n in scheme.weights}
+    alpha, k = param.symbol, sympy.Symbol("k")
+
+    def value(text, a, level):
+        try:
+            e = parse_expr_safe(str(text), {**names, param.name: alpha, "k": k})
+        except ExprError:
+            return None
+        if e.free_symbols - set(names.values()) - {alpha, k}:
+            return None
+        e = e.subs({names[n]: w for n, w in scheme.weights.items()})
+        at = {alpha.name: a, "k": level}                  # the loader's k may carry assumptions
+        return e.evalf(30, subs={x: at[x.name] for x in e.free_symbols if x.name in at})
+
+    lo, hi = dom.lower, dom.upper
+    if claim.kind == "level-relation":
+        ops = {"<": lambda x, y: x < y, "<=": lambda x, y: x <= y, ">": lambda x, y: x > y,
+               ">=": lambda x, y: x >= y, "=": lambda x, y: abs(x - y) < 1e-20}
+        if stated.get("relation") not in ops:
+            return None
+        for j, level in LEVEL_SAMPLES:
+            a = lo + (hi - lo) * sympy.Rational(j, 8)
+            x, y = value(stated["lhs"], a, level), value(stated["rhs"], a, level)
+            if x is None or y is None or not (x.is_number and y.is_number):
+                return None
+            if not ops[stated["relation"]](x, y):
+                return False
+        return True
+    limit, order = stated.get("limit"), stated.get("order", 0)
+    if limit is None or not isinstance(order, int):
+        return None
+    a = lo + (hi - lo) / 2
+    errors = []
+    for level in (20, 21):
+        w, l_ = value(stated["of"], a, level), value(limit, a, level)
+        if w is None or l_ is None:
+            return None
+        errors.append(abs(w - l_))
+    if errors[0] > 1e-8:
+        return False
+    return order == 0 or errors[1] == 0 or errors[0] / errors[1] > 3 ** order * 0.99
 
 
 def oracle_holds(paper, claim, stated) -> bool | None:
@@ -322,6 +391,9 @@ def run(files, baseline, only=None, budget=None, max_seconds=60.0, out=print):
                     elif m.verdict == "verified" and oracle_holds(paper, claim, stated):
                         m.status, m.reason = "excluded", ("equivalent: the mutated statement holds "
                                                           "(independent computation over Fractions)")
+                    elif m.verdict == "verified" and level_oracle(paper, claim, stated):
+                        m.status, m.reason = "excluded", ("equivalent: the mutated statement holds at "
+                                                          "28 sampled (alpha, k) (numerical oracle)")
                     elif m.verdict == "verified":
                         m.status = "survived"
                     else:

@@ -48,3 +48,31 @@ def test_subset_kills_every_mutant_and_matches_the_baseline():
     assert all(m.reason for m in mutants if m.status == "excluded")
     text = mutate.summary(mutants, diffs)
     assert "surviving mutants: 0" in text and "all match" in text
+
+
+def test_weaker_level_statements_are_excluded_and_stronger_ones_are_not():
+    assert mutate.exclusion("level-limit", "order", "minus-one", 2, 1, {}).startswith("weaker")
+    assert mutate.exclusion("level-limit", "order", "plus-one", 2, 3, {}) is None
+    lower = {"lhs": "125/1296", "relation": "<=", "rhs": "eta0"}
+    assert mutate.exclusion("level-relation", "lhs", "sign", "125/1296", "-(125/1296)", lower).startswith("weaker")
+    assert mutate.exclusion("level-relation", "lhs", "digit", "125/1296", "225/1296", lower) is None
+    upper = {"lhs": "eta0", "relation": "<", "rhs": "1/2"}
+    assert mutate.exclusion("level-relation", "rhs", "digit", "1/2", "2/2", upper).startswith("weaker")
+
+
+def test_level_oracle_samples_the_weights():
+    from verify.core.loader import load_paper
+    paper = load_paper(ROOT / "schemes" / "siddiqi-younis.toml")
+    claim = next(c for c in paper.claims if c.id == "sec3-limit-omega1")
+    # omega_1 = omega_2 by the symmetry of the rules, both tend to 23/48 (Section 3)
+    assert mutate.level_oracle(paper, claim, dict(claim.stated, of="omega2")) is True
+    assert mutate.level_oracle(paper, claim, dict(claim.stated, limit="1/2")) is False
+
+
+def test_optimum_mutants_stay_inside_the_claimed_range():
+    from verify.core.loader import load_paper
+    paper = load_paper(ROOT / "schemes" / "ko2007.toml")
+    claim = next(c for c in paper.claims if c.id == "hassan3-optimal")
+    (dom,) = claim.domain.values()
+    moved = [mutate._exact(v) for _, v in mutate.kind_mutants(claim, "value", claim.stated["value"])]
+    assert len(moved) == 2 and all(dom.contains(v) and v != Fraction(-1, 15) for v in moved)
