@@ -170,7 +170,11 @@ def test_report_command_renders_from_the_json_alone(tmp_path, capsys):
     doc = fixture_doc()
     page = (out / "fixture.html").read_text(encoding="utf-8")
     # from the JSON alone: the same page as from the engine, without limit-function figures
-    assert page == paper_html(doc["papers"][0], doc["tool"])
+    # but with the exponent profile, which the claim record carries
+    from verify.render.figures import paper_figures
+    figs = paper_figures(None, [], doc["papers"][0])
+    assert [f["title"] for f in figs] == ["Hoelder exponent against w (smoothest)"]
+    assert page == paper_html(doc["papers"][0], doc["tool"], figs)
     assert (out / "fixture.tex").exists() and (out / "junit.xml").exists()
 
 

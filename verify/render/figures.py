@@ -80,18 +80,18 @@ def _figure(scheme, at):
     return fig, title, caption
 
 
-def exponent_profiles(audit) -> list[tuple]:
-    """(claim, derived) of every optimality claim whose derivation sampled the exponent."""
-    return [(o.claim, o.result.derived) for o in audit.outcomes
-            if o.claim.kind == "optimal-parameter" and o.result.derived.get("profile")]
+def exponent_profiles(claims: list[dict]) -> list[dict]:
+    """JSON claim records of the optimality claims whose derivation sampled the exponent."""
+    return [c for c in claims if c.get("kind") == "optimal-parameter"
+            and (c.get("derived") or {}).get("profile")]
 
 
-def _exponent_figure(claim, derived):
+def _exponent_figure(record: dict):
     """Rioul's exponent against the parameter: certified enclosures at the sampled values and
     the pieces on which the covering bounds it by the value at the claimed optimum."""
     from matplotlib.figure import Figure
-    name = claim.stated["parameter"]
-    value = claim.stated["value"]
+    name, value = record["stated"]["parameter"], record["stated"]["value"]
+    derived = record["derived"]
     rows = [(float(_fraction(t)), float(lo), float(hi)) for t, lo, hi in derived["profile"]]
     xs = [r[0] for r in rows]
     fig = Figure(figsize=(6.5, 2.8))
@@ -113,10 +113,10 @@ def _exponent_figure(claim, derived):
     ax.set_xlabel(name)
     ax.set_ylabel("Hoelder exponent")
     ax.legend(loc="best", fontsize=7, frameon=False)
-    ax.set_title(f"{claim.id}: Rioul's Hoelder exponent against {name}")
+    ax.set_title(f"{record['id']}: Rioul's Hoelder exponent against {name}")
     fig.tight_layout()
     pieces = len(covering.get("pieces", ()))
-    title = f"Hoelder exponent against {name} ({claim.id})"
+    title = f"Hoelder exponent against {name} ({record['id']})"
     caption = (f"Certified enclosures of Rioul's exponent at {len(rows)} parameter values (bars); "
                f"shaded green: {pieces} piece(s) on which the exponent is certified not to exceed "
                f"its value at {name} = {value} (dashed)"
@@ -130,51 +130,61 @@ def _fraction(text: str):
     return Fraction(text)
 
 
-def _render(audit, problems, save):
+def _render(audit, record, problems, save):
+    """Limit functions from the audit's masks (none without an audit), exponent profiles
+    from the claim records' derivations (so `report` draws them from the JSON alone)."""
     from matplotlib import rc_context
     out = []
-    paper = audit.paper
-    for n, (key, at) in enumerate(instances(paper), start=1):
-        scheme = paper.schemes[key]
-        if not scheme.is_stationary:
-            continue                      # no single mask; level-k figures are not drawn yet
+    if audit is not None:
+        paper = audit.paper
+        for n, (key, at) in enumerate(instances(paper), start=1):
+            scheme = paper.schemes[key]
+            if not scheme.is_stationary:
+                continue                  # no single mask; level-k figures are not drawn yet
+            try:
+                with rc_context(_RC):
+                    fig, title, caption = _figure(scheme, at)
+                    out.append(dict(save(fig, n), title=title, caption=caption))
+            except (AttributeError, TypeError, KeyError):
+                continue                  # not an exact stationary mask: nothing to draw
+            except (ValueError, ArithmeticError) as err:
+                problems.append(f"{paper.file}: figure of scheme {key} skipped: {err}")
+    if record is None:
+        from .json_out import claim_record
+        claims = [claim_record(o, timing=False) for o in audit.outcomes] if audit else []
+        where = audit.paper.file if audit else "?"
+    else:
+        claims, where = record["claims"], record.get("file", record["id"])
+    for n, claim in enumerate(exponent_profiles(claims), start=len(out) + 1):
         try:
             with rc_context(_RC):
-                fig, title, caption = _figure(scheme, at)
+                fig, title, caption = _exponent_figure(claim)
                 out.append(dict(save(fig, n), title=title, caption=caption))
-        except (AttributeError, TypeError, KeyError):
-            continue                      # not an exact stationary mask: nothing to draw
-        except (ValueError, ArithmeticError) as err:
-            problems.append(f"{paper.file}: figure of scheme {key} skipped: {err}")
-    for n, (claim, derived) in enumerate(exponent_profiles(audit), start=len(out) + 1):
-        try:
-            with rc_context(_RC):
-                fig, title, caption = _exponent_figure(claim, derived)
-                out.append(dict(save(fig, n), title=title, caption=caption))
-        except (ValueError, ArithmeticError, KeyError, ZeroDivisionError) as err:
-            problems.append(f"{paper.file}: exponent figure of claim {claim.id} skipped: {err}")
+        except (ValueError, ArithmeticError, KeyError, TypeError, ZeroDivisionError) as err:
+            problems.append(f"{where}: exponent figure of claim {claim.get('id')} skipped: {err}")
     return out
 
 
-def paper_figures(audit, problems: list[str]) -> list[dict]:
-    """[{"title", "caption", "svg"}]: SVG text to inline in the HTML report."""
+def paper_figures(audit, problems: list[str], record: dict | None = None) -> list[dict]:
+    """[{"title", "caption", "svg"}]: SVG text to inline in the HTML report.  ``audit`` may
+    be None (rendering from JSON): then only the figures the claim records carry."""
     def save(fig, n):
         buf = io.StringIO()
         fig.savefig(buf, format="svg", metadata={"Date": None})
         svg = buf.getvalue()
         svg = svg[svg.index("<svg"):]                   # drop the XML prolog and DOCTYPE
         return {"svg": re.sub(r"<metadata>.*?</metadata>\s*", "", svg, flags=re.S)}
-    return _render(audit, problems, save)
+    return _render(audit, record, problems, save)
 
 
-def pdf_figures(audit, folder: Path, problems: list[str]) -> list[dict]:
+def pdf_figures(audit, folder: Path, problems: list[str], record: dict | None = None) -> list[dict]:
     """[{"title", "caption", "pdf"}]: PDF files under folder/figures for the LaTeX report."""
     from .html import report_name
-    stem = report_name(audit.paper.id)
+    stem = report_name(record["id"] if record is not None else audit.paper.id)
 
     def save(fig, n):
         rel = f"figures/{stem}-figure-{n}.pdf"
         (Path(folder) / "figures").mkdir(parents=True, exist_ok=True)
         fig.savefig(Path(folder) / rel, format="pdf", metadata={"CreationDate": None})
         return {"pdf": rel}
-    return _render(audit, problems, save)
+    return _render(audit, record, problems, save)

@@ -23,7 +23,8 @@ def write_reports(doc: dict, audits=(), html_index: str | None = None,
     """Write the reports; return the problems met (e.g. no LaTeX compiler) as lines.
 
     ``audits`` (the engine's PaperAudit records, same papers as ``doc``) give access to the
-    masks for figures; without them, or with ``figures=False``, the reports have none.
+    masks for limit-function figures; without them only the figures drawn from the claim
+    records (exponent profiles) appear, and with ``figures=False`` none.
     """
     problems: list[str] = []
     by_id = {a.paper.id: a for a in audits}
@@ -35,9 +36,9 @@ def write_reports(doc: dict, audits=(), html_index: str | None = None,
 
             def html(paper=paper, out=out):
                 figs = []
-                if figures and paper["id"] in by_id:
+                if figures:
                     from .figures import paper_figures
-                    figs = paper_figures(by_id[paper["id"]], problems)
+                    figs = paper_figures(by_id.get(paper["id"]), problems, paper)
                 out.write_text(paper_html(paper, doc.get("tool"), figs, index.name), encoding="utf-8")
             _timed(log, f"{out} with figures" if figures else str(out), html)
         _timed(log, str(index), lambda: index.write_text(index_html(doc), encoding="utf-8"))
@@ -50,9 +51,9 @@ def write_reports(doc: dict, audits=(), html_index: str | None = None,
 
             def latex(paper=paper, out=out):
                 figs = []
-                if figures and paper["id"] in by_id:
+                if figures:
                     from .figures import pdf_figures
-                    figs = pdf_figures(by_id[paper["id"]], folder, problems)
+                    figs = pdf_figures(by_id.get(paper["id"]), folder, problems, paper)
                 out.write_text(paper_tex(paper, doc.get("tool"), figs), encoding="utf-8")
             _timed(log, f"{out} with figures" if figures else str(out), latex)
             if pdf:
