@@ -2,6 +2,7 @@
 import textwrap
 
 import pytest
+import sympy
 
 from verify.claims.engine import audit
 from verify.core.loader import load_paper
@@ -256,3 +257,14 @@ def test_optimal_parameter_outside_its_range_is_a_claim_error(tmp_path):
     from verify.core.errors import InputError
     with pytest.raises(InputError, match="not in the claimed range"):
         verdict(tmp_path, optimal("1/4"))
+
+
+def test_false_range_claim_is_refuted_at_a_certified_counterexample(tmp_path):
+    """The 4-point scheme is C^1 exactly for 0 < w < 0.19273 (Hechler, Moessner, Reif 2009)."""
+    wide = HEADER[HEADER.index("[schemes.fam]"):].replace("fam", "fam4").replace('domain = "(0, 1/8)"\n', "")
+    r = verdict_extra(tmp_path, wide, claim("smoothness", "{ class = 1 }", "fam4", 'domain = { w = "(0, 1/4)" }'))
+    assert r.verdict.value == "refuted" and r.method.value == "certified-interval"
+    w = sympy.Rational(r.derived["counterexample"].split("=")[1])
+    assert sympy.Rational(19273, 100000) < w < sympy.Rational(1, 4)
+    for piece in r.derived["certified"]:
+        assert sympy.Rational(piece.strip("[]").split(",")[1]) < sympy.Rational(19273, 100000)

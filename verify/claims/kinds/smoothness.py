@@ -19,6 +19,19 @@ BUDGET_HINT = ("raise the budget (--max-steps for ||((1/m) S_n)^L||, --max-word-
                "products of transition matrices)")
 
 
+def _not_ck_by_holder(an, k: int) -> str | None:
+    """Why the scheme is certainly not C^k, or None: an interpolatory scheme has stable shifts,
+    so Rioul's exponent is its Hoelder exponent, and a C^k limit with compact support has
+    exponent >= k."""
+    if an.interpolating is None or not an.factors:
+        return None
+    h = an.holder
+    if not h.upper < k:
+        return None
+    return (f"the scheme is interpolatory (stable shifts), so its Hoelder exponent is Rioul's, in "
+            f"[{h.lower.lower()}, {h.upper.upper()}] < {k}: not C^{k}")
+
+
 def _range_result(ctx, k: int):
     """C^k for every parameter value of a range: exact Sturm certification piece by piece."""
     import flint
@@ -54,9 +67,16 @@ def _range_result(ctx, k: int):
     for a, b, _ in res.failed[:6]:
         mid = (a + b) / 2
         value = sympy.Rational(int(mid.p), int(mid.q))
-        t = ctx.analysis(scheme.key, {**ctx.claim.at, name: value}).test(k + 1)
+        an = ctx.analysis(scheme.key, {**ctx.claim.at, name: value})
+        t = an.test(k + 1)
         if t.status in ("not-contractive", "no-difference-scheme"):
             info["counterexample"] = f"{name} = {value}"
+            refutation = _not_ck_by_holder(an, k)
+            if refutation is not None:
+                return refuted(info, evidence + describe_test(t, scheme.arity) + [
+                    f"at {name} = {value}: " + refutation],
+                    f"not C^{k} at {name} = {value}; C^{k} is certified for {name} in "
+                    + ", ".join(info["certified"]), Method.CERTIFIED)
             return gap(info, evidence + describe_test(t, scheme.arity) + [
                 f"at {name} = {value} the contractivity test certainly fails, so C^{k} on the whole "
                 "range is not established (a failed sufficient test disproves C^k only for stable "
