@@ -8,6 +8,7 @@ scheme ``s`` (the linear B-spline, mask [1/2, 1, 1/2] from index -1) and one ``m
 from __future__ import annotations
 
 import json
+from fractions import Fraction
 import os
 import re
 import subprocess
@@ -432,3 +433,12 @@ def test_analyze_optimum_bad_input(capsys, extra, fragment):
     rc = main(["analyze", "--arity", "2", "--mask", "[w, 1, w]"] + extra)
     err = capsys.readouterr().err
     assert rc == 2 and fragment in err and len(err.strip().splitlines()) == 1
+
+
+def test_analyze_family_names_a_value_where_the_class_fails(capsys):
+    rc = main(FOUR_POINT[:-1] + ["(0, 1/4)"])
+    out = capsys.readouterr().out
+    assert rc == 0 and "C^0: certified for every w in (0, 1/4)" in out
+    witness = next(line for line in out.splitlines() if "not C^1 at" in line)
+    w = Fraction(witness.split("not C^1 at ")[1].split(":")[0])
+    assert Fraction(19273, 100000) < w < Fraction(1, 4)       # C^1 range (Hechler et al. 2009)

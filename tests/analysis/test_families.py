@@ -67,3 +67,10 @@ def test_certified_range_agrees_with_exact_norms_at_points(t):
     (_, _, L), = r.certified
     b = difference_mask(weissman_at(f"{t}/10000"), 2, 3) / 2        # t/10000 in (0, 1/50)
     assert iterated_norm(b, 2, L).value < 1
+
+
+def test_spread_keeps_both_ends_and_the_count():
+    from verify.analysis.families import spread
+    assert spread(list(range(3)), 6) == [0, 1, 2]
+    picked = spread(list(range(100)), 6)
+    assert len(picked) == 6 and picked[0] == 0 and picked[-1] == 99 and picked == sorted(set(picked))

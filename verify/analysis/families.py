@@ -23,7 +23,7 @@ import sympy
 
 from ..core.laurent import to_fmpq
 
-__all__ = ["PolyLaurent", "RangeResult", "certify_smoothness_range", "sturm_count",
+__all__ = ["PolyLaurent", "RangeResult", "certify_smoothness_range", "sturm_count", "spread",
            "difference_family", "iterated_family", "norm_below_one"]
 
 X = flint.fmpq_poly([0, 1])
@@ -87,6 +87,15 @@ def positive_on(g: flint.fmpq_poly, lo, hi, zero_ok_lo: bool, zero_ok_hi: bool) 
     if g(lo) <= 0 or g(hi) <= 0:
         return False
     return sturm_count(g, lo, hi) == 0
+
+
+def spread(pieces: list, count: int = 6) -> list:
+    """Up to ``count`` pieces evenly spread over the list, the last one included: where to look
+    for a counterexample (the pieces next to a certified one are the least likely)."""
+    if len(pieces) <= count:
+        return list(pieces)
+    step = (len(pieces) - 1) / (count - 1)
+    return [pieces[round(i * step)] for i in range(count)]
 
 
 # ----------------------------------------------------------------------------- algebra
@@ -263,4 +272,5 @@ def certify_smoothness_range(a: PolyLaurent, m: int, k: int, lo, hi, open_lo: bo
             queue.append((mid, a_hi, False, o_hi))
         else:
             result.failed.append((a_lo, a_hi, f"no L <= {max_steps} certifies this piece"))
+    result.failed.sort(key=lambda piece: piece[0])
     return result

@@ -24,7 +24,7 @@ from fractions import Fraction
 
 import flint
 from ..core.laurent import Laurent, to_fmpq
-from .families import PolyLaurent, difference_family, sign_on
+from .families import PolyLaurent, difference_family, sign_on, spread
 from .holder import HolderExponent, holder_exponent
 from .jsr import jsr_lower_bound, window_size
 
@@ -280,11 +280,7 @@ def smoother_point(a: PolyLaurent, m: int, alpha_p: HolderExponent, cover: Optim
     for t, h, _ in cover.special:
         if h.lower > alpha_p.upper:
             return t, h
-    pieces = cover.failed
-    if not pieces:
-        return None
-    step = max(1, len(pieces) // tries)
-    for lo, hi, *_ in pieces[::step][:tries]:
+    for lo, hi, *_ in spread(cover.failed, tries):
         t = (lo + hi) / 2
         try:
             h = exponent_at(a, m, t)

@@ -94,8 +94,30 @@ def family_text(arity: int, text: str, lowest: int | None, name: str, interval: 
                    + ", ".join(f"[{a}, {b}]" for a, b, _ in res.failed[:8])
                    + (" ..." if len(res.failed) > 8 else "")
                    + (f" ({res.failed[0][2]})" if res.failed else ""))
+        witness = _not_ck_witness(family, arity, k, res.failed)
+        if witness:
+            out.append("  " + witness)
         break
     return "\n".join(out)
+
+
+def _not_ck_witness(family, arity: int, k: int, failed, tries: int = 6) -> str | None:
+    """A value in the uncertified pieces where C^k certainly fails, for interpolatory families
+    (stable shifts: Rioul's exponent is the Hoelder exponent, and C^k needs it >= k)."""
+    from ..analysis.families import spread
+    from ..analysis.optimality import exponent_at, interpolatory_family
+    if not interpolatory_family(family, arity):
+        return None
+    for lo, hi, _ in spread(failed, tries):
+        t = (lo + hi) / 2
+        try:
+            h = exponent_at(family, arity, t)
+        except ValueError:
+            continue
+        if h.upper < k:
+            return (f"not C^{k} at {t}: the family is interpolatory (stable shifts) and the Hoelder "
+                    f"exponent there is in [{h.lower.lower()}, {h.upper.upper()}] < {k} (certified)")
+    return None
 
 
 def analyze_text(arity: int, text: str, lowest: int | None, budget: Budget) -> str:

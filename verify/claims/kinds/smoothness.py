@@ -64,7 +64,8 @@ def _range_result(ctx, k: int):
     if res.complete:
         return verified(info, evidence + [f"hence C^{k} for every {name} in {dom}"])
     evidence.append("not certified: " + ", ".join(f"[{a}, {b}] ({why})" for a, b, why in res.failed[:6]))
-    for a, b, _ in res.failed[:6]:
+    from ...analysis.families import spread
+    for a, b, _ in spread(res.failed, 6):
         mid = (a + b) / 2
         value = sympy.Rational(int(mid.p), int(mid.q))
         an = ctx.analysis(scheme.key, {**ctx.claim.at, name: value})
