@@ -62,7 +62,7 @@ def test_certified_optimum_agrees_with_independent_point_enclosures():
     rng = random.Random(6)
     for _ in range(12):
         t = q(rng.randrange(1, 1000), 8000)
-        assert exponent_at(fam, 2, t).lower <= h.upper
+        assert exponent_at(fam, 2, t, quick=True).lower <= h.upper
 
 
 def test_ternary_three_point_optimum_and_its_exponent():

@@ -128,10 +128,15 @@ def _at(mats, value) -> list[flint.fmpq_mat]:
     return [flint.fmpq_mat([[c(value) for c in row] for row in mat]) for mat in mats]
 
 
-def exponent_at(scheme_family: PolyLaurent, m: int, value) -> HolderExponent:
+# A search budget for samples and witnesses: certified, but a looser box than the default
+# budget's branch and bound, which can spend seconds on one point for little gain.
+SAMPLE_BUDGET = {"max_word_length": 4, "max_depth": 10, "max_products": 400}
+
+
+def exponent_at(scheme_family: PolyLaurent, m: int, value, quick: bool = False) -> HolderExponent:
     """Rioul's exponent of the family member at a rational parameter value (holder.py)."""
     terms = {i: c for i, c in scheme_family.at(flint.fmpq(value)).items() if c != 0}
-    return holder_exponent(Laurent.from_dict(terms), m)
+    return holder_exponent(Laurent.from_dict(terms), m, **(SAMPLE_BUDGET if quick else {}))
 
 
 # ----------------------------------------------------------------------------- covering
@@ -283,7 +288,7 @@ def smoother_point(a: PolyLaurent, m: int, alpha_p: HolderExponent, cover: Optim
     for lo, hi, *_ in spread(cover.failed, tries):
         t = (lo + hi) / 2
         try:
-            h = exponent_at(a, m, t)
+            h = exponent_at(a, m, t, quick=True)
         except ValueError:
             continue
         if h.lower > alpha_p.upper:

@@ -111,7 +111,7 @@ def _not_ck_witness(family, arity: int, k: int, failed, tries: int = 6) -> str |
     for lo, hi, _ in spread(failed, tries):
         t = (lo + hi) / 2
         try:
-            h = exponent_at(family, arity, t)
+            h = exponent_at(family, arity, t, quick=True)
         except ValueError:
             continue
         if h.upper < k:
@@ -201,7 +201,7 @@ def optimum_text(arity: int, text: str, lowest: int | None, name: str, interval:
     for j in range(1, samples + 1):
         t = lo + (hi - lo) * j / (samples + 1)
         try:
-            h = exponent_at(family, arity, t)
+            h = exponent_at(family, arity, t, quick=True)
             out.append(f"  at {name} = {t}: [{h.lower.lower()}, {h.upper.upper()}]")
         except ValueError as err:
             out.append(f"  at {name} = {t}: no Hoelder exponent ({err})")

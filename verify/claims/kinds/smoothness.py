@@ -11,7 +11,6 @@ import sympy
 from ..base import (Kind, bad, discrepancy, fmt, gap, inconclusive, matches, rat, refuted,
                     register, verified)
 from ..verdict import Method
-from ...analysis.stationary import StationaryAnalysis
 from ...core.laurent import to_fmpq
 
 RELATIONS = {"< 1": operator.lt, "<= 1": operator.le, "> 1": operator.gt, ">= 1": operator.ge}
@@ -395,22 +394,24 @@ class OptimalParameterKind(Kind):
             values = {**fixed, name: v}
             if v == p or v in stated["others"]:
                 an = ctx.analysis(ctx.claim.scheme, values)
-            else:       # profile samples: not schemes the paper names, so not in the facts
-                an = StationaryAnalysis(scheme.laurent(values), scheme.arity, ctx.budget)
-            record = {"certified_class": an.smoothness.certified_class}
-            if an.factors:
-                h = an.holder
-                exponents[v] = (h, an.interpolating is not None)
-                profile.append([str(v), _round_down(h.lower), _round_up(h.upper)])
-                record["holder"] = [str(h.lower.lower()), str(h.upper.upper())]
-            if v == p or v in stated["others"]:
+                record = {"certified_class": an.smoothness.certified_class}
+                if an.factors:
+                    h = an.holder
+                    exponents[v] = (h, an.interpolating is not None)
+                    record["holder"] = [str(h.lower.lower()), str(h.upper.upper())]
                 info[f"{name}={v}"] = record
                 line = f"at {name} = {v}: certified C^{record['certified_class']}"
                 if v in exponents:
-                    h = exponents[v][0]
                     line += (f"; Hoelder exponent (Rioul) in [{h.lower.lower()}, {h.upper.upper()}]"
                              + (f" = {h.exact_form}" if h.exact_form is not None else ""))
                 evidence.append(line)
+            else:       # profile samples: not schemes the paper names (not in the facts), and
+                sample = _sample_exponent(scheme.laurent(values), scheme.arity)   # a small budget
+                if sample is not None:
+                    exponents[v] = sample
+            if v in exponents:
+                h = exponents[v][0]
+                profile.append([str(v), _round_down(h.lower), _round_up(h.upper)])
         if profile:
             info["profile"] = profile
         if p not in exponents:
@@ -511,6 +512,15 @@ class OptimalParameterKind(Kind):
 
 
 EXTENT_DOUBLINGS = 3
+def _sample_exponent(a, m):
+    """(Rioul's exponent, interpolatory?) of a profile sample, or None without sum rules;
+    certified with the small sample budget of verify.analysis.optimality."""
+    from ...analysis.holder import holder_exponent
+    from ...analysis.optimality import SAMPLE_BUDGET
+    from ...analysis.symbol import factor_chain, interpolating_residue, submask_sums
+    if any(s != 1 for s in submask_sums(a, m)) or not factor_chain(a, m).factors:
+        return None
+    return holder_exponent(a, m, **SAMPLE_BUDGET), interpolating_residue(a, m) is not None
 
 
 def _optimality_extent(family, m, p, h_p, dom, parameter_domain):
