@@ -24,7 +24,9 @@ def _not_ck_by_holder(an, k: int) -> str | None:
     exponent >= k."""
     if an.interpolating is None or not an.factors:
         return None
-    h = an.holder
+    from ...analysis.holder import holder_exponent
+    from ...analysis.optimality import SAMPLE_BUDGET
+    h = holder_exponent(an.a, an.m, **SAMPLE_BUDGET)       # a witness needs no tight box
     if not h.upper < k:
         return None
     return (f"the scheme is interpolatory (stable shifts), so its Hoelder exponent is Rioul's, in "
