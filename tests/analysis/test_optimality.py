@@ -122,3 +122,23 @@ def test_large_transition_matrices_are_refused_with_the_reason(monkeypatch):
     h = exponent_at(fam, 2, q(1, 16))
     cover = optimality.cover_optimality(fam, 2, q(1, 16), h, q(0), q(1, 8), False, False)
     assert not cover.complete and "transition matrices of size" in cover.failed[0][2]
+
+
+def test_families_with_many_factors_are_not_capped():
+    """(1+z)^13 (1-w) z + (1+z)^15 w/4, over 2^12: 13 factors for every w, 15 at w = 1, where
+    the mask is the B-spline of degree 14 (exponent 14 > the exponent 12 at w = 0)."""
+    from verify.render.analysis_text import parse_family
+    fam = parse_family("(1 + z)^13/2^12*((1 - w)*z + w*(1 + z)^2/4)", None, "w")
+    n, stage = generic_factors(fam, 2)
+    assert n == 13 and special_points(stage, 2, q(0), q(1))[0] == [q(1)]
+    h = exponent_at(fam, 2, q(0))
+    cover = cover_optimality(fam, 2, q(0), h, q(0), q(1), True, True)
+    assert not cover.complete
+    assert smoother_point(fam, 2, h, cover)[0] == q(1)
+
+
+def test_closed_range_with_the_optimum_at_an_end():
+    fam = hassan3()
+    h = exponent_at(fam, 3, q(-1, 15))
+    cover = cover_optimality(fam, 3, q(-1, 15), h, q(-1, 15), q(0), True, True)
+    assert cover.complete and cover.pieces[0][0] == q(-1, 15)

@@ -268,3 +268,16 @@ def test_false_range_claim_is_refuted_at_a_certified_counterexample(tmp_path):
     assert sympy.Rational(19273, 100000) < w < sympy.Rational(1, 4)
     for piece in r.derived["certified"]:
         assert sympy.Rational(piece.strip("[]").split(",")[1]) < sympy.Rational(19273, 100000)
+
+
+def test_optimal_parameter_comparisons_outside_the_claimed_range_do_not_refute(tmp_path):
+    r = verdict(tmp_path, optimal("1/20", domain='{ w = "(0, 1/20]" }', compare=', compare_with = ["1/16"]'))
+    assert r.verdict.value != "refuted" and "w=1/16" in r.derived
+
+
+def test_optimal_parameter_widening_stays_inside_the_parameter_domain(tmp_path):
+    # distance to 1/16 doubled: 1/64 -> 1/32 fits in (0, 1/8); 1/16 would reach its open ends
+    r = verdict(tmp_path, optimal("1/16", domain='{ w = "(3/64, 5/64)" }'))
+    assert r.verdict.value == "verified"
+    assert r.derived["certified_range"] == ["1/32", "3/32"]
+    assert "certified_range" not in verdict(tmp_path, optimal("1/16", domain='{ w = "(1/32, 3/32)" }')).derived

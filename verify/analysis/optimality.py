@@ -38,10 +38,12 @@ MAX_MATRIX = 24              # polynomial determinants of larger transition matr
 
 
 # ----------------------------------------------------------------------------- algebra
-def generic_factors(a: PolyLaurent, m: int, limit: int = 12) -> tuple[int, PolyLaurent]:
-    """(n, c): (1+...+z^(m-1))^n divides a for every t, and c = the n-th quotient stage."""
+def generic_factors(a: PolyLaurent, m: int) -> tuple[int, PolyLaurent]:
+    """(n, c): (1+...+z^(m-1))^n divides a for every t, and c = the n-th quotient stage.
+    No cap: a capped count would make every member's n-factor exponent look <= n and hide
+    the values that gain more factors (each division lowers the degree, so this ends)."""
     current, n = a, 0
-    while n < limit:
+    while current.terms:
         q = current.divide_cyclic(m)
         if q is None:
             break

@@ -377,6 +377,7 @@ class OptimalParameterKind(Kind):
                 bad(claim, f"domain.{name}", "the comparison range needs rational ends")
             if not d.contains(value):
                 bad(claim, "stated.value", f"{value} is not in the claimed range {d}")
+
             n = self.SAMPLES + 1
             samples = [d.lower + (d.upper - d.lower) * sympy.Rational(j, n) for j in range(1, n)]
         for field, v in [("value", value)] + [(f"compare_with[{i}]", o) for i, o in enumerate(others)]:
@@ -420,7 +421,9 @@ class OptimalParameterKind(Kind):
             return inconclusive(info, evidence + [f"the scheme at {name} = {p} has no smoothing "
                                                   "factor: it has no Hoelder exponent to compare"])
         h_p, interp_p = exponents[p]
-        better = [v for v, (h, _) in exponents.items() if h.lower > h_p.upper]
+        dom = ctx.claim.domain.get(name)        # a comparison outside the claimed range is evidence only
+        better = [v for v, (h, _) in exponents.items() if h.lower > h_p.upper
+                  and (dom is None or dom.contains(v))]
         if better:
             v = max(better, key=lambda x: exponents[x][0].lower)
             h, interp = exponents[v]
@@ -478,7 +481,8 @@ class OptimalParameterKind(Kind):
                                + ("not above alpha(p)" if below else "not certified below alpha(p)")))
         interpolatory = interpolatory_family(family, m)
         if cover.complete:
-            method = Method.EXACT if cover.target is not None else Method.CERTIFIED
+            exact = cover.target is not None and all(h.exact_form is not None for _, h, _ in cover.special)
+            method = Method.EXACT if exact else Method.CERTIFIED
             extent = _optimality_extent(family, m, p, h_p, dom, scheme.parameters[name].domain)
             if extent is not None:
                 info["certified_range"] = [str(extent[0]), str(extent[1])]
@@ -530,17 +534,24 @@ def _optimality_extent(family, m, p, h_p, dom, parameter_domain):
     kept inside the parameter's own domain) on which the covering still closes, or None."""
     from ...analysis.optimality import cover_optimality
     p, lo, hi = to_fmpq(p), to_fmpq(dom.lower), to_fmpq(dom.upper)
-    bounds = (None, None)
-    if parameter_domain is not None and parameter_domain.lower.is_Rational \
-            and parameter_domain.upper.is_Rational:
-        bounds = (to_fmpq(parameter_domain.lower), to_fmpq(parameter_domain.upper))
     for side in (-1, 1):
         end = lo if side < 0 else hi
+        bound, closed = None, True
+        if parameter_domain is not None:
+            bound = parameter_domain.lower if side < 0 else parameter_domain.upper
+            closed = parameter_domain.lower_closed if side < 0 else parameter_domain.upper_closed
+            if bound.is_infinite:
+                bound = None
+            elif not bound.is_Rational:
+                continue                  # an irrational end of the domain: no widening this side
+            else:
+                bound = to_fmpq(bound)
         for _ in range(EXTENT_DOUBLINGS):
             wider = p + (end - p) * 2
-            limit = bounds[0] if side < 0 else bounds[1]
-            if limit is not None and (wider < limit if side < 0 else wider > limit):
-                break                     # outside the parameter's domain (its ends excluded)
+            if bound is not None:
+                beyond = wider < bound if side < 0 else wider > bound
+                if beyond or (wider == bound and not closed):
+                    break                 # outside the parameter's own domain
             piece = (wider, end) if side < 0 else (end, wider)
             if not cover_optimality(family, m, p, h_p, *piece, True, True).complete:
                 break
