@@ -137,14 +137,15 @@ class PolyLaurent:
     def substitute_power(self, m: int) -> "PolyLaurent":
         return PolyLaurent({i * m: c for i, c in self.terms.items()})
 
-    def divide_cyclic(self, m: int) -> "PolyLaurent | None":
-        """Exact division by 1 + z + ... + z^(m-1) over Q[t]; None if a remainder is left."""
+    def divmod_cyclic(self, m: int) -> tuple["PolyLaurent", list[flint.fmpq_poly]]:
+        """Division by 1 + z + ... + z^(m-1) over Q[t]: the quotient and the nonzero
+        coefficients of the remainder (synthetic division from the top)."""
         if not self.terms:
-            return PolyLaurent({})
+            return PolyLaurent({}), []
         lo, hi = min(self.terms), max(self.terms)
         rem = {i: self.terms.get(i, flint.fmpq_poly([])) for i in range(lo, hi + 1)}
         quotient = {}
-        for top in range(hi, lo + m - 2, -1):           # synthetic division from the top
+        for top in range(hi, lo + m - 2, -1):
             q = rem[top]
             if q.is_zero():
                 continue
@@ -152,9 +153,13 @@ class PolyLaurent:
             quotient[deg] = q
             for j in range(m):
                 rem[deg + j] = rem[deg + j] - q
-        if any(not rem[i].is_zero() for i in range(lo, min(lo + m - 1, hi + 1))):
-            return None
-        return PolyLaurent(quotient)
+        remainder = [rem[i] for i in range(lo, min(lo + m - 1, hi + 1)) if not rem[i].is_zero()]
+        return PolyLaurent(quotient), remainder
+
+    def divide_cyclic(self, m: int) -> "PolyLaurent | None":
+        """Exact division by 1 + z + ... + z^(m-1) over Q[t]; None if a remainder is left."""
+        quotient, remainder = self.divmod_cyclic(m)
+        return None if remainder else quotient
 
     def at(self, value) -> dict[int, flint.fmpq]:
         return {i: c(value) for i, c in self.terms.items()}

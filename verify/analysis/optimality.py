@@ -24,7 +24,7 @@ from fractions import Fraction
 
 import flint
 from ..core.laurent import Laurent, to_fmpq
-from .families import PolyLaurent, difference_family, sign_on, spread
+from .families import PolyLaurent, _strip_end_roots, sign_on, spread, sturm_count
 from .holder import HolderExponent, holder_exponent
 from .jsr import jsr_lower_bound, window_size
 
@@ -51,23 +51,11 @@ def generic_factors(a: PolyLaurent, m: int) -> tuple[int, PolyLaurent]:
     return n, current
 
 
-def _cyclic_remainder(p: PolyLaurent, m: int) -> list[flint.fmpq_poly]:
-    """Remainder coefficients of p divided by 1 + z + ... + z^(m-1) over Q[t]."""
-    lo, hi = min(p.terms), max(p.terms)
-    rem = {i: p.terms.get(i, ZERO) for i in range(lo, hi + 1)}
-    for top in range(hi, lo + m - 2, -1):
-        q = rem[top]
-        if not q.is_zero():
-            for j in range(m):
-                rem[top - (m - 1) + j] = rem[top - (m - 1) + j] - q
-    return [rem[i] for i in range(lo, min(lo + m - 1, hi + 1)) if not rem[i].is_zero()]
-
-
 def special_points(stage: PolyLaurent, m: int, lo, hi) -> tuple[list[flint.fmpq], int]:
     """Rational t in [lo, hi] where one more smoothing factor divides, and how many
     irrational such t lie there (the gcd of the remainders has them as roots)."""
     g = ZERO
-    for r in _cyclic_remainder(stage, m):
+    for r in stage.divmod_cyclic(m)[1]:
         g = r if g.is_zero() else g.gcd(r)
     if g.is_zero() or g.degree() <= 0:
         return [], 0
@@ -83,7 +71,6 @@ def special_points(stage: PolyLaurent, m: int, lo, hi) -> tuple[list[flint.fmpq]
             g_sqf = g_sqf // flint.fmpq_poly([-root, 1])
     irrational = 0
     if g_sqf.degree() > 0:
-        from .families import sturm_count, _strip_end_roots
         q = _strip_end_roots(g_sqf, lo, hi)
         irrational = sturm_count(q, lo, hi) if q.degree() > 0 else 0
     return sorted(rational), irrational
@@ -211,8 +198,7 @@ def cover_optimality(a: PolyLaurent, m: int, p, alpha_p: HolderExponent, lo, hi,
     if n == 0:
         cover.failed.append((lo, hi, "the family has no smoothing factor for every parameter value"))
         return cover
-    b = difference_family(a, m, n)
-    mats = transition_family(b, m)
+    mats = transition_family(stage.scale(flint.fmpq(1, m)), m)      # (1/m) S_n
     if len(mats[0]) > MAX_MATRIX:
         cover.failed.append((lo, hi, f"transition matrices of size {len(mats[0])} (more than "
                                      f"{MAX_MATRIX}) are not covered"))
