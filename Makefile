@@ -4,7 +4,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test verify pdf baseline bench fuzz mutate clean
+.PHONY: install test lint verify pdf baseline bench fuzz mutate clean
 
 install: $(STAMP)
 
@@ -16,6 +16,16 @@ $(STAMP): pyproject.toml
 
 test: install
 	$(PY) -m pytest
+
+# ruff (pyflakes, pycodestyle, import order) on everything; mypy on the typed core/ and analysis/.
+LINT_STAMP := $(VENV)/.lint-installed
+$(LINT_STAMP): $(STAMP)
+	$(PY) -m pip install --quiet -e '.[lint]'
+	touch $(LINT_STAMP)
+
+lint: $(LINT_STAMP)
+	$(PY) -m ruff check verify tests tools benchmarks
+	$(PY) -m mypy
 
 # PDFs only where pdflatex exists: the gate must not depend on a TeX installation.
 PDF_FLAG := $(if $(shell command -v pdflatex 2>/dev/null),--pdf,)

@@ -43,4 +43,5 @@ _hypothesis_settings.register_profile("repeatable", derandomize=True, deadline=N
 # `make fuzz`: many random examples for tests/core/test_fuzz.py (HYPOTHESIS_PROFILE=fuzz)
 _hypothesis_settings.register_profile("fuzz", max_examples=5000, deadline=None)
 import os as _os  # noqa: E402
+
 _hypothesis_settings.load_profile(_os.environ.get("HYPOTHESIS_PROFILE", "repeatable"))

@@ -1,7 +1,6 @@
 """Shared test helpers: B-spline masks and a one-step reproduction check written from the
 definition f^1_i = sum_j a_{i - m j} f^0_j (independent of the engine's Conti-Hormann code)."""
 from fractions import Fraction
-from math import comb
 
 from verify.core.laurent import Laurent
 
@@ -35,6 +34,7 @@ def claim_toml(kind: str, stated: str, scheme: str | None = None, extra: str = "
 def audit_toml(tmp_path, text: str):
     """The results of auditing a scheme file written from text (header, schemes and claims)."""
     import textwrap
+
     from verify.claims.engine import audit
     from verify.core.loader import load_paper
     path = tmp_path / "t.toml"

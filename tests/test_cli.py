@@ -8,11 +8,11 @@ scheme ``s`` (the linear B-spline, mask [1/2, 1, 1/2] from index -1) and one ``m
 from __future__ import annotations
 
 import json
-from fractions import Fraction
 import os
 import re
 import subprocess
 import sys
+from fractions import Fraction
 from pathlib import Path
 
 import pytest

@@ -2,9 +2,10 @@
 
 For every claim of schemes/*.toml the stated value is perturbed (a digit of a rational, a
 sign, an exponent, two coefficients swapped, an integer moved by one, a flag or relation
-negated; a claimed optimum moved inside its range) and the single mutated claim is re-checked in-process (loader + engine, nothing
-rewritten on disk).  A mutant that changes the mathematics of a *verified* claim states
-something false, so the engine must not verify it ("killed").  Mutants that cannot be
+negated; a claimed optimum moved inside its range) and the single mutated claim is re-checked
+in-process (loader + engine, nothing rewritten on disk).  A mutant that changes the
+mathematics of a *verified* claim states something false, so the engine must not verify it
+("killed").  Mutants that cannot be
 required to die are excluded with the reason:
 
 - equivalent: the mutated value is the same exact number as the original, or the mutated
@@ -37,9 +38,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from verify.analysis.stationary import Budget  # noqa: E402
-from verify.claims.base import KINDS, CheckContext  # noqa: E402
+from verify.claims.base import CheckContext  # noqa: E402
 from verify.claims.engine import audit, prepare, timed_out  # noqa: E402
-from verify.core.errors import InputError, Where  # noqa: E402
+from verify.core.errors import InputError  # noqa: E402
 from verify.core.expr import ExprError, parse_expr_safe  # noqa: E402
 from verify.core.limits import TimeLimitExceeded, time_limit  # noqa: E402
 from verify.core.loader import load_paper  # noqa: E402

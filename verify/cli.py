@@ -273,8 +273,8 @@ def cmd_report(args) -> int:
 
 
 def cmd_kinds(args) -> int:
-    from .claims.base import KINDS
     from .claims import kinds  # noqa: F401
+    from .claims.base import KINDS
     for name in sorted(KINDS):
         print(f"{name:<24} {KINDS[name].summary}")
     return EXIT_OK

@@ -1,10 +1,16 @@
 import flint
-import pytest
 import sympy
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from verify.analysis.families import (PolyLaurent, certify_smoothness_range, difference_family,
-                                      positive_on, sign_on, sturm_count)
+from verify.analysis.families import (
+    PolyLaurent,
+    certify_smoothness_range,
+    difference_family,
+    positive_on,
+    sign_on,
+    sturm_count,
+)
 from verify.analysis.norms import iterated_norm
 from verify.analysis.symbol import difference_mask
 from verify.core.laurent import Laurent

@@ -3,12 +3,19 @@ from fractions import Fraction
 import flint
 import pytest
 import sympy
-from hypothesis import given, settings, strategies as st
-
 from helpers import bspline
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
 from verify.analysis import holder
-from verify.analysis.holder import (_certified, _eigen_closed_form, _leading_vector,
-                                    holder_exponent, invariant_polytope, jsr_enclosure)
+from verify.analysis.holder import (
+    _certified,
+    _eigen_closed_form,
+    _leading_vector,
+    holder_exponent,
+    invariant_polytope,
+    jsr_enclosure,
+)
 from verify.analysis.jsr import transition_matrices
 from verify.analysis.norms import iterated_norm
 from verify.analysis.symbol import difference_mask

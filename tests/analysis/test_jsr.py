@@ -2,7 +2,6 @@ import flint
 
 from verify.analysis.jsr import jsr_lower_bound, spectral_radius, transition_matrices, window_size
 from verify.analysis.symbol import difference_mask
-from verify.core.laurent import Laurent
 
 
 def test_spectral_radius_of_diagonal_matrix():

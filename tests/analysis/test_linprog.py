@@ -3,10 +3,10 @@ import itertools
 import flint
 import pytest
 from flint import fmpq
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from verify.analysis.linprog import (IterationLimit, UnboundedProgram, min_l1_combination,
-                                     simplex)
+from verify.analysis.linprog import IterationLimit, UnboundedProgram, min_l1_combination, simplex
 
 
 def Q(*values):

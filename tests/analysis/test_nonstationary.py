@@ -98,8 +98,8 @@ def test_matrix_kind_handles_complex_eigenvalues():
 
 
 # ---------------------------------------------------------------- the exact set of h = alpha/m^k
-from verify.analysis.nonstationary import HSet          # noqa: E402
-from verify.core.scheme import Domain                   # noqa: E402
+from verify.analysis.nonstationary import HSet  # noqa: E402
+from verify.core.scheme import Domain  # noqa: E402
 
 PI = sympy.pi
 
@@ -371,7 +371,7 @@ def test_difference_masks_of_the_four_point_like_scheme(level_schemes):
 
 
 # ---------------------------------------------------------------- second review: exact output
-from verify.analysis.nonstationary import domain_text, exact_text     # noqa: E402
+from verify.analysis.nonstationary import domain_text, exact_text  # noqa: E402
 
 REVIEW_SCHEMES = """
 [paper]

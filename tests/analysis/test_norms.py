@@ -2,7 +2,8 @@ import itertools
 from functools import reduce
 
 import flint
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from verify.analysis.jsr import transition_matrices
 from verify.analysis.norms import contractivity_search, iterated_norm, iterated_symbol

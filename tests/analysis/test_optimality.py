@@ -4,12 +4,18 @@ its symbol and Hoelder exponent 2 (Daubechies-Lagarias 1992, Rioul 1992)."""
 import random
 
 import flint
-import pytest
 
 from verify.analysis.families import PolyLaurent
-from verify.analysis.optimality import (_det, _word_certifies, cover_optimality, exponent_at,
-                                        generic_factors, interpolatory_family, smoother_point,
-                                        special_points)
+from verify.analysis.optimality import (
+    _det,
+    _word_certifies,
+    cover_optimality,
+    exponent_at,
+    generic_factors,
+    interpolatory_family,
+    smoother_point,
+    special_points,
+)
 
 q = flint.fmpq
 X = flint.fmpq_poly([0, 1])

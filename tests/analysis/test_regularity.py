@@ -3,8 +3,8 @@ the 4-point scheme's classical C^1 range, and hand-computed difference-scheme no
 import flint
 import pytest
 import sympy
-
 from helpers import bspline
+
 from verify.analysis.regularity import Regularity
 from verify.analysis.reproduction import generation_degree
 from verify.analysis.stationary import Budget, StationaryAnalysis

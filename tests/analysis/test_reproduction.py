@@ -1,7 +1,7 @@
 import pytest
 import sympy
-
 from helpers import bspline, reproduces_one_step
+
 from verify.analysis.reproduction import generation_degree, reproduction_degree
 from verify.analysis.support import tau
 from verify.core.laurent import Laurent

@@ -15,12 +15,21 @@ from math import gcd
 import flint
 import mpmath
 import pytest
-from hypothesis import assume, given, settings, strategies as st
-
 from helpers import bspline
-from verify.analysis.stability import (Cycle, ShiftStability, StableGenerator, SymmetricZero,
-                                       polyphase, polyphase_gcd, shift_stability,
-                                       stable_generator, unit_circle_root_count)
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+
+from verify.analysis.stability import (
+    Cycle,
+    ShiftStability,
+    StableGenerator,
+    SymmetricZero,
+    polyphase,
+    polyphase_gcd,
+    shift_stability,
+    stable_generator,
+    unit_circle_root_count,
+)
 from verify.core.laurent import Laurent, cyclotomic_poly
 
 

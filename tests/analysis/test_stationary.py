@@ -1,7 +1,7 @@
 """The analysis of Ko-Lee-Yoon's mask against the numbers checked by hand from eq. (3)."""
 import flint
-
 from helpers import bspline
+
 from verify.analysis.stationary import Budget, StationaryAnalysis
 from verify.core.laurent import Laurent
 

@@ -1,8 +1,15 @@
 import flint
 import pytest
 
-from verify.analysis.support import (level_offset, level_support, limit_support, parameter_shift,
-                                     shifted_limit_support, support_size, tau)
+from verify.analysis.support import (
+    level_offset,
+    level_support,
+    limit_support,
+    parameter_shift,
+    shifted_limit_support,
+    support_size,
+    tau,
+)
 from verify.core.laurent import Laurent
 
 

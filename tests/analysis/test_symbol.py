@@ -1,9 +1,15 @@
 import pytest
-
 from helpers import bspline
-from verify.analysis.symbol import (NotDivisible, difference_mask, factor_chain,
-                                    interpolating_residue, smoothing_factor_count, submask_sums,
-                                    symbol_values)
+
+from verify.analysis.symbol import (
+    NotDivisible,
+    difference_mask,
+    factor_chain,
+    interpolating_residue,
+    smoothing_factor_count,
+    submask_sums,
+    symbol_values,
+)
 from verify.core.laurent import Laurent
 
 

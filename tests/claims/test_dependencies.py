@@ -7,10 +7,9 @@ import dataclasses
 
 import pytest
 
-from verify.cli import main
-from verify.claims.dependencies import (Dependency, UNSETTLED, check_graph, find_cycle,
-                                        rests_on)
+from verify.claims.dependencies import UNSETTLED, Dependency, check_graph, find_cycle, rests_on
 from verify.claims.verdict import Verdict
+from verify.cli import main
 from verify.core.errors import InputError
 from verify.core.loader import load_paper
 

@@ -5,7 +5,6 @@ InputErrors.  The facts used are textbook: DD4 is C^1 (its (1/2) S_2 is contract
 two or more transition matrices (a single matrix and L <= 4 do not decide it)."""
 from __future__ import annotations
 
-import textwrap
 import time
 
 import pytest

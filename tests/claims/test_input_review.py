@@ -2,9 +2,9 @@
 import flint
 import mpmath
 import pytest
+from helpers import audit_toml
 
 from verify.analysis.holder import jsr_enclosure
-from helpers import audit_toml
 from verify.core.errors import InputError
 from verify.core.precision import working_precision
 from verify.core.scheme import trig_bspline_function

@@ -312,7 +312,7 @@ def test_mixed_statement_in_a_narrow_irrational_domain_is_not_refuted(tmp_path):
 def test_undecided_identity_is_not_a_refutation(tmp_path):
     # w = sin h + cos h = sqrt(2) sin(h + pi/4) exactly; = sin h + sqrt(1 - sin^2 h) where
     # cos h > 0, i.e. on all of (0, pi/2), but that one is not a rational function of t
-    a, b = results(tmp_path, f"""
+    a, b = results(tmp_path, """
 [paper]
 id = "r"
 title = "review"
@@ -437,7 +437,7 @@ def test_weights_without_a_limit_do_not_crash(tmp_path):
 def test_factor_correction_says_where_it_fails(tmp_path):
     # residue 0: the one weight cot h; residue 1: 1/2 + 1/2 = 1.  cot h = 1 at h = pi/4 only,
     # so 1 + z divides a^0(z) at alpha = pi/4 and nowhere else at level 0
-    (r,) = results(tmp_path, f"""
+    (r,) = results(tmp_path, """
 [paper]
 id = "r"
 title = "review"

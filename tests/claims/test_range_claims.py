@@ -1,7 +1,8 @@
 """Claims over a parameter range (review of issue 12): each truth is argued beside its test."""
 import pytest
+from helpers import audit_toml
+from helpers import claim_toml as claim
 
-from helpers import audit_toml, claim_toml as claim
 from verify.core.errors import InputError
 
 HEADER = """

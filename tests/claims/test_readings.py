@@ -1,7 +1,7 @@
 """Declared interpretations and several readings of one sentence (issue 19)."""
 import pytest
-
 from helpers import audit_toml
+
 from verify.claims.engine import prepare
 from verify.cli import main
 from verify.core.errors import InputError
@@ -88,8 +88,8 @@ def test_strict_refuses_an_undeclared_departure(tmp_path, capsys):
 
 
 def test_the_interpretation_is_in_the_record(tmp_path):
-    from verify.render.json_out import claim_record
     from verify.claims.engine import audit
+    from verify.render.json_out import claim_record
     path = tmp_path / "t.toml"
     path.write_text(TIMES + 'interpretation = "the list is half the first difference mask"\n')
     (outcome,) = audit(load_paper(path)).outcomes
@@ -154,9 +154,9 @@ def test_bad_readings_and_interpretations(tmp_path, text, match):
 
 
 def test_the_baseline_gates_each_reading(tmp_path):
+    from verify.analysis.stationary import Budget
     from verify.claims.engine import audit
     from verify.render.json_out import document, verdict_map
-    from verify.analysis.stationary import Budget
     path = tmp_path / "t.toml"
     path.write_text(TWO_READINGS)
     doc = document([audit(load_paper(path))], Budget())

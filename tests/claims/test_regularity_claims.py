@@ -1,7 +1,8 @@
 """Reproducers of false verdicts on regularity claims (issue 12), each with its truth argued here."""
 import pytest
+from helpers import audit_toml
+from helpers import claim_toml as claim
 
-from helpers import audit_toml, claim_toml as claim
 from verify.core.errors import InputError
 
 HEADER = """

@@ -1,8 +1,7 @@
 import pytest
 import sympy
 
-from verify.core.expr import (ExprError, Limits, parse_expr_safe, parse_list_safe,
-                              parse_printed_decimal)
+from verify.core.expr import ExprError, Limits, parse_expr_safe, parse_list_safe, parse_printed_decimal
 
 x = sympy.Symbol("x")
 
@@ -93,8 +92,10 @@ def test_printed_decimal_with_a_huge_exponent_is_rejected():
 
 
 def test_as_sympy_takes_exact_numbers_and_never_a_string():
-    import flint
     from fractions import Fraction
+
+    import flint
+
     from verify.core.expr import as_sympy
     assert as_sympy(flint.fmpq(3, 4)) == sympy.Rational(3, 4) and as_sympy(Fraction(1, 3)) == sympy.Rational(1, 3)
     assert as_sympy(5) == 5 and as_sympy(sympy.pi) is sympy.pi

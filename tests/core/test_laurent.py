@@ -1,6 +1,7 @@
 import flint
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from verify.core.laurent import Laurent, cyclotomic_poly
 

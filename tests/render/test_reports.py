@@ -4,8 +4,6 @@ import re
 from html.parser import HTMLParser
 from pathlib import Path
 
-import pytest
-
 from verify.analysis.stationary import Budget
 from verify.claims.engine import audit
 from verify.cli import main

@@ -39,7 +39,7 @@ import sympy
 from ..core.laurent import Laurent, to_fmpq
 from ..core.precision import exact_ball, working_precision
 from .jsr import _canonical_cycles, _product, jsr_lower_bound, spectral_radius, transition_matrices
-from .linprog import pivot_columns, min_l1_combination
+from .linprog import min_l1_combination, pivot_columns
 from .symbol import factor_chain
 
 __all__ = ["JSREnclosure", "jsr_enclosure", "HolderExponent", "holder_exponent"]
@@ -321,7 +321,8 @@ def _polytope_bound(mats, word, rho_ball: flint.arb, rho_form, tolerance=1e-13, 
     words = _tied_words(mats, word, rho_ball)
     lam = sympy.expand(rho_form ** len(word)) if rho_form is not None else None
     single = all(len(w) == 1 for w in words)
-    if lam is not None and lam.is_Rational and single and invariant_polytope(mats, words, lam, lam, max_programs=max_programs):
+    if (lam is not None and lam.is_Rational and single
+            and invariant_polytope(mats, words, lam, lam, max_programs=max_programs)):
         return lam, True
     if lam is not None and lam.is_Rational and not single:
         # JSR(S)^p = JSR(S^p): on the set of products of length p the best word is one matrix
@@ -461,6 +462,7 @@ def holder_exponent(a: Laurent, m: int, max_word_length: int = 6, max_depth: int
     with working_precision(prec):
         if enc.exact is None:        # rho <= ||S^L||^(1/L) for every L: a second upper bound
             from dataclasses import replace
+
             from .norms import iterated_norm
             best = enc.upper
             p = len(enc.word)

@@ -59,8 +59,7 @@ from ..core.laurent import Laurent
 from ..core.precision import exact_ball, working_precision
 from ..core.scheme import Domain, Scheme
 from .arbeval import NotEvaluable, arb_value
-from .halfangle import (MAX_PREC, HalfAngle, NotReducible, RatFun, SignChart, Undecided,
-                        arb_from_sympy, rational_inside)
+from .halfangle import MAX_PREC, HalfAngle, NotReducible, RatFun, SignChart, Undecided, arb_from_sympy, rational_inside
 
 __all__ = ["LevelScheme", "Decision", "Rate", "HSet", "RELATIONS", "NoLimit", "DifferenceMasks",
            "MaskSupport", "FactorDecision",

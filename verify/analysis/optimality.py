@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 import flint
+
 from ..core.laurent import Laurent, to_fmpq
 from ..core.precision import working_precision
 from .families import PolyLaurent, _strip_end_roots, sign_on, spread, sturm_count

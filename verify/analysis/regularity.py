@@ -197,7 +197,9 @@ class Regularity:
             if ex is not None and ex.lower > k:
                 return ClassDecision(k, True, "certified-interval", tuple(lines + list(ex.lines) + [
                     f"the Hoelder exponent is at least {decimal_bounds(ex.lower)[0]} > {k}: C^{k}"]))
-            if ex is not None and ex.upper is not None and (ex.upper < k or (ex.exact_form is not None and ex.exact_form.is_Rational and ex.exact_form <= k)):
+            if ex is not None and ex.upper is not None and (
+                    ex.upper < k or (ex.exact_form is not None and ex.exact_form.is_Rational
+                                     and ex.exact_form <= k)):
                 return ClassDecision(k, False, "certified-interval", tuple(lines + list(ex.lines) + [
                     f"the Hoelder exponent is at most {decimal_bounds(ex.upper)[1]}, not above {k}: "
                     f"not C^{k}"]))

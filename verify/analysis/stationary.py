@@ -18,8 +18,15 @@ from ..core.laurent import Laurent
 from .jsr import JSRLowerBound, jsr_lower_bound, transition_matrices
 from .norms import ContractivityResult, IteratedNorm, contractivity_search, iterated_norm
 from .reproduction import ReproductionReport, reproduction_report
-from .support import (level_offset, limit_support, mask_support, parameter_shift,
-                      shifted_limit_support, support_size, tau)
+from .support import (
+    level_offset,
+    limit_support,
+    mask_support,
+    parameter_shift,
+    shifted_limit_support,
+    support_size,
+    tau,
+)
 from .symbol import factor_chain, interpolating_residue, submask_sums, symbol_values
 
 

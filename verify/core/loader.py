@@ -9,18 +9,34 @@ from __future__ import annotations
 import re
 import tomllib
 from pathlib import Path
-from typing import Any, Callable, Mapping
+from typing import Callable, Mapping
 
 import sympy
 
 from .errors import InputError, Where
+from .expr import (
+    BUILTIN_CONSTANTS,
+    BUILTIN_FUNCTIONS,
+    ExprError,
+    parse_expr_safe,
+    parse_list_safe,
+    parse_printed_decimal,
+)
 from .laurent import Laurent, to_fmpq
 from .limits import TimeLimitExceeded, time_limit
-from .expr import (BUILTIN_CONSTANTS, BUILTIN_FUNCTIONS, ExprError, parse_expr_safe,
-                   parse_list_safe, parse_printed_decimal)
-from .scheme import (Claim, Domain, Reading, Paper, Parameter, Rule, Scheme, bspline_function,
-                     trig_bspline_function,
-                     expression_function, lagrange_function)
+from .scheme import (
+    Claim,
+    Domain,
+    Paper,
+    Parameter,
+    Reading,
+    Rule,
+    Scheme,
+    bspline_function,
+    expression_function,
+    lagrange_function,
+    trig_bspline_function,
+)
 
 __all__ = ["load_paper", "exact_value", "parse_domain", "ValueReader", "Z"]
 

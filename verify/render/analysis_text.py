@@ -3,13 +3,13 @@ from __future__ import annotations
 
 import sympy
 
-from ..analysis.stationary import Budget, StationaryAnalysis
 from ..analysis.regularity import describe_test, family_stability
+from ..analysis.stationary import Budget, StationaryAnalysis
 from ..core.errors import InputError, Where
 from ..core.expr import ExprError, parse_expr_safe, parse_list_safe
 from ..core.laurent import Laurent, to_fmpq
-from ..core.precision import interval_text
 from ..core.loader import Z, laurent_terms
+from ..core.precision import interval_text
 
 WHERE = Where("command line", field="--mask")
 

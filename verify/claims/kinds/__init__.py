@@ -1,3 +1,2 @@
 """Claim kinds; importing this package registers them all."""
-from . import (comparison, holder, informal, lagrange, masks, reproduction,  # noqa: F401
-               nonstationary, smoothness, support)
+from . import comparison, holder, informal, lagrange, masks, nonstationary, reproduction, smoothness, support  # noqa: F401

@@ -4,11 +4,12 @@ from __future__ import annotations
 import flint
 import sympy
 
-from ..base import Kind, bad, discrepancy, fmt, gap, inconclusive, rat, refuted, register, verified
-from ..verdict import Method
 from ...analysis.arbeval import arb_value
 from ...core.expr import PrintedDecimal
 from ...core.precision import exact_ball, interval_text, working_precision
+from ..base import Kind, bad, discrepancy, fmt, gap, inconclusive, rat, refuted, register, verified
+from ..verdict import Method
+
 
 def holder_lines(an) -> tuple[dict, list[str]]:
     """The certified exponent of phi (verify.analysis.regularity) as derived record and lines."""

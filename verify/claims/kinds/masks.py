@@ -6,7 +6,7 @@ import sympy
 
 from ...core.laurent import Laurent, to_fmpq
 from ...core.loader import MAX_INDEX, ValueReader
-from ..base import (Kind, bad, discrepancy, fmt, matches, rat, refuted, register, verified)
+from ..base import Kind, bad, discrepancy, fmt, matches, rat, refuted, register, verified
 from ..verdict import Result
 
 

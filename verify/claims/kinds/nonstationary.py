@@ -32,11 +32,11 @@ import sympy
 from ...analysis.arbeval import NotEvaluable, arb_value
 from ...analysis.halfangle import NotReducible, Undecided
 from ...analysis.jsr import _max_enclosure
-from ...analysis.nonstationary import H, RELATIONS, LevelScheme, NoLimit, domain_text, exact_text
+from ...analysis.nonstationary import RELATIONS, H, LevelScheme, NoLimit, domain_text, exact_text
 from ...analysis.stationary import StationaryAnalysis
 from ...core.errors import InputError, Where
+from ...core.expr import ExprError, parse_expr_safe
 from ...core.laurent import Laurent
-from ...core.expr import parse_expr_safe, ExprError
 from ...core.loader import Z, laurent_terms
 from ...core.precision import working_precision
 from ...core.scheme import Domain
@@ -465,7 +465,7 @@ class LevelSeriesKind(_LevelKind):
             ev = [f"{source}; {c} = the stated limit_symbol {target}"]
         if v == 0:
             ev.append(f"some coefficient of {c}^k does not tend to the one of {c}: "
-                      + r.describe(f"c_i^k - c_i"))
+                      + r.describe("c_i^k - c_i"))
         if ls.only_zero(dom):
             ev.append(f"the set of h is the single point h = 0: {c}^k is its value there at every level")
         return v, lead, what, ev

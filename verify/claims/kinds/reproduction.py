@@ -1,7 +1,7 @@
 """Claims about polynomial generation, reproduction and approximation order."""
 from __future__ import annotations
 
-from ..base import Kind, fmt, inconclusive, refuted, register, verified
+from ..base import Kind, inconclusive, refuted, register, verified
 from ..verdict import Method, Result, Verdict
 
 

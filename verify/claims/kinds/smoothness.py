@@ -5,15 +5,13 @@ import math
 import operator
 
 import flint
-
 import sympy
 
-from ..base import (Kind, bad, discrepancy, fmt, gap, inconclusive, matches, rat, refuted,
-                    register, verified)
-from ..verdict import Method
 from ...analysis.regularity import describe_test, rioul_lower_bound
 from ...core.laurent import to_fmpq
 from ...core.precision import decimal_bounds, interval_text, working_precision
+from ..base import Kind, bad, discrepancy, fmt, gap, inconclusive, matches, rat, refuted, register, verified
+from ..verdict import Method
 
 RELATIONS = {"< 1": operator.lt, "<= 1": operator.le, "> 1": operator.gt, ">= 1": operator.ge}
 BUDGET_HINT = ("raise the budget (--max-steps for ||((1/m) S_n)^L||, --max-word-length for "

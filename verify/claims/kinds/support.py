@@ -3,11 +3,10 @@ from __future__ import annotations
 
 import sympy
 
-from ..base import (Kind, bad, discrepancy, fmt, fmt_interval, inconclusive, matches, rat, refuted,
-                    register, verified)
+from ..base import Kind, bad, discrepancy, fmt_interval, inconclusive, matches, rat, refuted, register, verified
 
 K = sympy.Symbol("k", integer=True, nonnegative=True)
-I = sympy.Symbol("i", integer=True)
+INDEX = sympy.Symbol("i", integer=True)
 
 
 T = sympy.Symbol("t", positive=True)
@@ -176,12 +175,14 @@ class ParametrisationKind(Kind):
         shift = stated["level_shift"]
         evidence = [f"tau = a'(1)/{m} = {an.tau}; c_k = -tau (1 - {m}^-k)/{m - 1} = {sympy.simplify(derived)}"]
         # x^k is mapped to x^(k+1) by every rule: sum_t a_{j - m t} x^k_{i+t} = x^(k+1)_{m i + j}
-        x = lambda level_offset, level, idx: level_offset + idx / sympy.Integer(m) ** level
+        def x(level_offset, level, idx):
+            return level_offset + idx / sympy.Integer(m) ** level
+
         rules_ok = True
         for j in range(m):
-            lhs = sum(rat(c) * x(derived, K, I + (j - idx) // m)
+            lhs = sum(rat(c) * x(derived, K, INDEX + (j - idx) // m)
                       for idx, c in an.a.terms().items() if (j - idx) % m == 0)
-            rhs = x(derived.subs(K, K + 1), K + 1, m * I + j)
+            rhs = x(derived.subs(K, K + 1), K + 1, m * INDEX + j)
             if not _same_in_k(lhs, rhs, m):
                 rules_ok = False
                 evidence.append(f"rule {j} does not map x^k to x^(k+1)")
