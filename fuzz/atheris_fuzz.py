@@ -2,9 +2,11 @@
 
     python fuzz/atheris_fuzz.py expr   [-atheris_runs=N]
     python fuzz/atheris_fuzz.py loader [-atheris_runs=N]
+    python fuzz/atheris_fuzz.py mask   [-atheris_runs=N]
 
-`make fuzz` runs both when atheris is importable.  Any exception other than ExprError
-(parser) or InputError (loader) is a finding: atheris stops and writes the crashing input.
+`make fuzz` runs expr and loader when atheris is importable; mask fuzzes the command line's
+``--mask``/``--parameter`` reader.  Any exception other than ExprError (parser) or InputError
+(loader, mask) is a finding: atheris stops and writes the crashing input.
 """
 import sys
 import tempfile
@@ -16,7 +18,7 @@ with atheris.instrument_imports():
     from verify.claims.engine import prepare
     from verify.core.errors import InputError
     from verify.core.expr import ExprError, parse_expr_safe, parse_list_safe
-    from verify.core.loader import load_paper
+    from verify.core.loader import load_paper, scheme_from_text
 
 import sympy
 
@@ -42,6 +44,16 @@ def fuzz_loader(data: bytes):
         pass
 
 
+def fuzz_mask(data: bytes):
+    fdp = atheris.FuzzedDataProvider(data)
+    parameter = "w" if fdp.ConsumeBool() else None
+    try:
+        scheme_from_text(2 + fdp.ConsumeIntInRange(0, 3), fdp.ConsumeUnicodeNoSurrogates(400),
+                         parameter=parameter)
+    except InputError:
+        pass
+
+
 def main():
     target = sys.argv.pop(1) if len(sys.argv) > 1 and not sys.argv[1].startswith("-") else "expr"
     seeds = []
@@ -53,7 +65,8 @@ def main():
         for p in sorted(root.glob("*.toml")):
             (corpus / p.name).write_bytes(p.read_bytes())
         seeds = [str(corpus)]
-    atheris.Setup(sys.argv + seeds, fuzz_loader if target == "loader" else fuzz_expr)
+    targets = {"loader": fuzz_loader, "mask": fuzz_mask}
+    atheris.Setup(sys.argv + seeds, targets.get(target, fuzz_expr))
     atheris.Fuzz()
 
 

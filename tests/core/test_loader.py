@@ -13,7 +13,7 @@ import sympy
 from verify.claims.engine import audit, prepare
 from verify.core.errors import InputError
 from verify.core.expr import PrintedDecimal
-from verify.core.loader import load_paper
+from verify.core.loader import load_paper, scheme_from_text
 
 # ----------------------------------------------------------------------------- helpers
 PAPER = '''\
@@ -595,3 +595,77 @@ quote = "x"
 stated = { class = 1 }
 '''
     assert "non-stationary" in error_of(tmp_path, text, stage="prepare")
+
+
+# ----------------------------------------------------------------------------- the command line
+# scheme_from_text reads `analyze --arity --mask [--lowest] [--parameter]` through the scheme
+# table's own steps; its errors name the option.
+def cli_error(*args, **kwargs):
+    with pytest.raises(InputError) as info:
+        scheme_from_text(*args, **kwargs)
+    return str(info.value)
+
+
+def test_command_line_list_is_centred_unless_lowest_is_given():
+    s = scheme_from_text(2, "[1, 2, 1]/2")
+    assert dict(s.mask) == {-1: sympy.Rational(1, 2), 0: 1, 1: sympy.Rational(1, 2)}
+    assert s.arity == 2 and s.definition == "mask" and not s.parameters
+    assert min(scheme_from_text(2, "[1, 2, 1]/2", lowest=0).mask) == 0
+
+
+def test_command_line_polynomial_in_z_equals_the_list():
+    s = scheme_from_text(2, "(1 + z)^2/(2*z)")
+    assert s.definition == "symbol"
+    assert s.mask == scheme_from_text(2, "[1, 2, 1]/2").mask
+    assert s.laurent() == scheme_from_text(2, "[1, 2, 1]/2", lowest=-1).laurent()
+
+
+def test_command_line_drops_zero_coefficients():
+    assert dict(scheme_from_text(3, "[0, 1, 0]", lowest=-1).mask) == {0: 1}
+
+
+def test_command_line_parameter():
+    s = scheme_from_text(2, "[-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w]", lowest=-3, parameter="w")
+    w = s.parameters["w"].symbol
+    assert s.is_parametric and s.mask[-3] == -w and s.mask[-1] == sympy.Rational(1, 2) + w
+    assert s.laurent({"w": sympy.Rational(1, 16)}).coeffs()[0] == sympy.Rational(-1, 16)
+    poly = scheme_from_text(2, "(1 + z)^2/(2*z) + w*(z - 1)^2/z", parameter="w")
+    assert poly.mask[1] == sympy.Rational(1, 2) + poly.parameters["w"].symbol
+
+
+@pytest.mark.parametrize("args, kwargs, field, fragment", [
+    pytest.param((1, "[1, 2, 1]/2"), {}, "--arity", "arity must be >= 2, got 1", id="arity-1"),
+    pytest.param((0, "[1, 2, 1]/2"), {}, "--arity", "arity must be >= 2, got 0", id="arity-0"),
+    pytest.param((5000, "[1, 1]"), {}, "--arity", "not supported", id="arity-huge"),
+    pytest.param((2, "[0, 0, 0]"), {}, "--mask", "the mask is empty or all zero", id="all-zero"),
+    pytest.param((2, "[]"), {}, "--mask", "the mask is empty or all zero", id="empty"),
+    pytest.param((2, "[1, 2, 1]/0"), {}, "--mask", "division by zero", id="division-by-zero"),
+    pytest.param((2, "[0.5, 1, 0.5]"), {}, "--mask", "float", id="float"),
+    pytest.param((2, "__import__('os')"), {}, "--mask", "unknown function '__import__'", id="import-call"),
+    pytest.param((2, "1/(1 + z)"), {}, "--mask", "not a Laurent polynomial", id="not-laurent"),
+    pytest.param((2, "z^200000"), {}, "--mask", "exceeds the limit", id="power-beyond-limit"),
+    pytest.param((2, "[1, z, 1]"), {}, "--mask", "unknown name 'z'", id="z-in-a-list"),
+    pytest.param((2, "[1, w, 1]"), {}, "--mask", "unknown name 'w'", id="parameter-not-declared"),
+    pytest.param((2, "[1, sqrt(2), 1]"), {}, "--mask", "coefficient of z^0 is not an exact rational: sqrt(2)",
+                 id="irrational"),
+    pytest.param((2, "(1 + z)^2/2"), {"lowest": -1}, "--lowest",
+                 "--lowest applies to a coefficient list, not to a polynomial in z", id="lowest-with-polynomial"),
+    pytest.param((2, "[1, 2, 1]"), {"lowest": 10**6}, "--lowest", "beyond the limit", id="lowest-beyond-limit"),
+    pytest.param((2, "[w, 1, w]"), {"parameter": "pi"}, "--parameter", "'pi' cannot be a parameter name",
+                 id="reserved-parameter"),
+    pytest.param((2, "[w, 1, w]"), {"parameter": "z"}, "--parameter", "cannot be a parameter name", id="z"),
+    pytest.param((2, "[w, 1, w]"), {"parameter": "2w"}, "--parameter", "cannot be a parameter name",
+                 id="not-an-identifier"),
+    pytest.param((2, "[1/w, 1, w]"), {"parameter": "w"}, "--mask", "coefficient of z^-1 is not a polynomial in w",
+                 id="not-polynomial"),
+    pytest.param((2, "[sqrt(2)*w, 1, w]"), {"parameter": "w"}, "--mask",
+                 "coefficient of z^-1 is not a polynomial in w over Q", id="not-over-Q"),
+])
+def test_command_line_bad_input(args, kwargs, field, fragment):
+    assert_error(cli_error(*args, **kwargs), where("command line", field=field), fragment)
+
+
+def test_command_line_span_limit():
+    assert_error(cli_error(2, "1 + z^1001"), where("command line", field="--mask"), "at most 1001")
+    assert_error(cli_error(2, "[" + ", ".join(["1"] * 1002) + "]"), where("command line", field="--mask"),
+                 "the mask spans 1002 indices")

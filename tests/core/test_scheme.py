@@ -1,7 +1,10 @@
+import copy
+import dataclasses
+
 import pytest
 import sympy
 
-from verify.core.scheme import Domain, bspline_piece, lagrange_function
+from verify.core.scheme import Domain, Paper, Scheme, bspline_piece, lagrange_function
 
 w = sympy.Symbol("w")
 
@@ -38,3 +41,52 @@ def test_domain_contains_symbolic_bounds():
     d = Domain(sympy.Integer(0), sympy.pi / 3, False, False)
     assert d.contains(sympy.Rational(1, 2)) and not d.contains(sympy.Integer(0))
     assert not d.contains(sympy.Rational(11, 10))       # pi/3 < 1.1
+
+
+# ----------------------------------------------------------------------------- frozen records
+def hat(key="s", **kwargs):
+    half = sympy.Rational(1, 2)
+    return Scheme(key, key, 2, {-1: half, 0: sympy.Integer(1), 1: half}, {}, "mask", "x.toml", **kwargs)
+
+
+def test_scheme_is_frozen():
+    s = hat()
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        s.arity = 3
+    with pytest.raises(TypeError):
+        s.mask[0] = sympy.Integer(2)           # a read-only view, not the loader's dict
+    with pytest.raises(TypeError):
+        s.weights["w"] = sympy.Integer(1)
+
+
+def test_scheme_copies_its_mask():
+    mask = {0: sympy.Integer(1), 1: sympy.Integer(1)}
+    s = Scheme("s", "s", 2, mask, {}, "mask", "x.toml")
+    mask[0] = sympy.Integer(5)
+    assert s.mask[0] == 1
+
+
+def test_scheme_equality_and_hash_ignore_the_memo():
+    a, b = hat(), hat()
+    a.laurent()                                 # fills a's memo only
+    assert a == b and hash(a) == hash(b) and len({a, b}) == 1
+    assert hat(functions={"f": lambda x: x}) == a
+    assert hat(key="t") != a
+
+
+def test_scheme_copies_are_the_record_itself():
+    s = hat()
+    assert copy.copy(s) is s and copy.deepcopy({"s": s})["s"] is s
+
+
+def test_symbol_memo_returns_the_same_value():
+    s = hat()
+    assert s.laurent() is s.laurent()
+    assert s.laurent().coeffs() == [sympy.Rational(1, 2), 1, sympy.Rational(1, 2)]
+
+
+def test_paper_is_frozen():
+    p = Paper("p", "t", (), None, "", "p.txt", "p.toml", {"s": hat()}, [])
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        p.title = "other"
+    assert dataclasses.replace(p, claims=[]).schemes["s"] == hat()

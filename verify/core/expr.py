@@ -87,7 +87,7 @@ def as_sympy(value) -> sympy.Basic:
     p, q = getattr(value, "numerator", None), getattr(value, "denominator", None)
     if p is None:                                  # python-flint fmpq / fmpz
         p, q = getattr(value, "p", None), getattr(value, "q", 1)
-    if p is None:
+    if p is None or q is None:
         raise TypeError(f"not an exact number: {value!r}")
     return sympy.Rational(int(p), int(q))
 
@@ -106,9 +106,9 @@ def parse_printed_decimal(text: str) -> PrintedDecimal:
         dec = Decimal(stripped)
     except InvalidOperation:
         raise ExprError(f"not a decimal number: {text!r}") from None
-    if not dec.is_finite():
-        raise ExprError(f"not a finite decimal number: {text!r}")
     sign, digits, exponent = dec.as_tuple()
+    if not dec.is_finite() or not isinstance(exponent, int):    # the exponent of inf/nan is a letter
+        raise ExprError(f"not a finite decimal number: {text!r}")
     if len(digits) > 60 or abs(exponent) > 60:
         raise ExprError(f"printed decimal with too many digits or too large an exponent: {text!r}")
     value = sympy.Rational(str(dec))

@@ -56,8 +56,8 @@ def _endpoint(ball: flint.arb, upper: bool) -> Fraction:
     end = ball.upper() if upper else ball.lower()
     if not end.is_finite():
         raise ValueError(f"the ball {ball} has an infinite end")
-    man, exp = end.mid().man_exp()
-    man, exp = int(man), int(exp)
+    flint_man, flint_exp = end.mid().man_exp()
+    man, exp = int(flint_man), int(flint_exp)
     return Fraction(man * 2 ** exp) if exp >= 0 else Fraction(man, 2 ** -exp)
 
 

@@ -12,6 +12,7 @@ polynomial expressions) are built here so that scheme files stay declarative.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import Callable, Mapping
 
 import sympy
@@ -58,22 +59,44 @@ class Rule:
     weights: tuple[sympy.Expr, ...]
 
 
-@dataclass
+@dataclass(frozen=True)
 class Scheme:
+    """One scheme of a paper, as loaded: a frozen record.
+
+    ``mask``, ``parameters`` and ``weights`` are read-only mappings.  ``functions`` (the
+    helper callables the file defines) and ``_cache`` take no part in equality, hashing or
+    repr; ``_cache`` memoises values computed from the scheme (its symbol at given
+    parameter values, the level analysis of the claim kinds).  That is sound because each
+    such value is a pure function of the frozen fields; the memo only saves recomputing it.
+    Hashing uses key, file, arity and the mask, so that equal schemes hash alike.
+    """
     key: str
     name: str
     arity: int
-    mask: dict[int, sympy.Expr]
-    parameters: dict[str, Parameter]
+    mask: Mapping[int, sympy.Expr]
+    parameters: Mapping[str, Parameter]
     definition: str                     # 'rules' | 'mask' | 'symbol'
     file: str
     rules: tuple[Rule, ...] | None = None
     note: str = ""
     citation: str = ""
     level: sympy.Symbol | None = None          # non-stationary: the mask depends on level k
-    weights: dict[str, sympy.Expr] = field(default_factory=dict)
-    functions: dict[str, Callable] = field(default_factory=dict, repr=False, compare=False)
+    weights: Mapping[str, sympy.Expr] = field(default_factory=dict)
+    functions: Mapping[str, Callable] = field(default_factory=dict, repr=False, compare=False)
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def __post_init__(self):
+        for name in ("mask", "parameters", "weights", "functions"):
+            object.__setattr__(self, name, MappingProxyType(dict(getattr(self, name))))
+
+    def __hash__(self):
+        return hash((self.key, self.file, self.arity, frozenset(self.mask.items())))
+
+    def __copy__(self):
+        return self              # immutable, like a tuple (and a mappingproxy cannot be copied)
+
+    def __deepcopy__(self, memo):
+        return self
 
     @property
     def is_stationary(self) -> bool:
@@ -91,7 +114,7 @@ class Scheme:
         return {self.parameters[k].symbol: v for k, v in values.items() if k in self.parameters}
 
     def laurent(self, values: Mapping[str, sympy.Expr] | None = None) -> Laurent:
-        """The exact symbol at the given parameter values (cached)."""
+        """The exact symbol at the given parameter values (memoised, see the class docstring)."""
         if self.level is not None:
             raise ValueError(f"scheme {self.key} is non-stationary (its mask depends on the level "
                              f"{self.level}): it has no single symbol; use the level-* claim kinds")
@@ -141,8 +164,10 @@ class Reading:
     claim: "Claim"
 
 
-@dataclass
+@dataclass(frozen=True)
 class Paper:
+    """A paper's scheme file, as loaded.  Not hashable: ``schemes`` and ``claims`` are
+    containers (a list, since tools build variants with dataclasses.replace)."""
     id: str
     title: str
     authors: tuple[str, ...]
