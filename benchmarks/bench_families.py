@@ -13,14 +13,15 @@ import flint
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from verify.analysis.families import PolyLaurent, certify_smoothness_range  # noqa: E402
+from verify.analysis.families import certify_smoothness_range  # noqa: E402
 from verify.analysis.optimality import cover_optimality, exponent_at  # noqa: E402
+from verify.core.laurent import Laurent  # noqa: E402
 from verify.core.loader import load_paper  # noqa: E402
 
 
 def main() -> int:
     scheme = load_paper(ROOT / "schemes" / "ko2007.toml").schemes["weissman6"]
-    family = PolyLaurent.from_scheme(scheme, "theta")
+    family = Laurent.from_scheme(scheme, "theta")
     for lo, hi in [((0, 1), (1, 50)), ((0, 1), (1, 20))]:
         start = time.perf_counter()
         r = certify_smoothness_range(family, 2, 2, flint.fmpq(*lo), flint.fmpq(*hi), True, True)
@@ -32,7 +33,7 @@ def main() -> int:
     for key, name, value, ranges in [("hassan3", "a", (-1, 15), [((-1, 9), (0, 1)), ((-1, 1), (1, 1))]),
                                      ("hassan4", "mu", (1, 11), [((1, 15), (1, 9)), ((-1, 1), (1, 1))])]:
         scheme = paper.schemes[key]
-        family = PolyLaurent.from_scheme(scheme, name)
+        family = Laurent.from_scheme(scheme, name)
         for lo, hi in ranges:
             start = time.perf_counter()
             h = exponent_at(family, scheme.arity, flint.fmpq(*value))

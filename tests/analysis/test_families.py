@@ -4,16 +4,14 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from verify.analysis.families import (
-    PolyLaurent,
     certify_smoothness_range,
-    difference_family,
     positive_on,
     sign_on,
     sturm_count,
 )
 from verify.analysis.norms import iterated_norm
-from verify.analysis.symbol import difference_mask
-from verify.core.laurent import Laurent
+from verify.analysis.symbol import difference_mask, difference_scheme
+from verify.core.laurent import QQ_T, Laurent
 
 X = flint.fmpq_poly([0, 1])
 q = flint.fmpq
@@ -22,7 +20,7 @@ q = flint.fmpq
 def weissman_family():
     # f_{2i+1} = (9/16 + 2t)(f_i + f_{i+1}) - (1/16 + 3t)(f_{i-1} + f_{i+2}) + t (f_{i-2} + f_{i+3})
     c = lambda *cs: flint.fmpq_poly([q(*v) if isinstance(v, tuple) else v for v in cs])
-    return PolyLaurent({0: c(1), 1: c((9, 16), 2), -1: c((9, 16), 2), 3: c((-1, 16), -3),
+    return Laurent.from_dict({0: c(1), 1: c((9, 16), 2), -1: c((9, 16), 2), 3: c((-1, 16), -3),
                         -3: c((-1, 16), -3), 5: c(0, 1), -5: c(0, 1)})
 
 
@@ -47,10 +45,11 @@ def test_sign_and_positivity():
 
 
 def test_family_difference_scheme_matches_each_member():
-    b = difference_family(weissman_family(), 2, 3)
+    b = difference_scheme(weissman_family(), 2, 3)
+    assert b.ring is QQ_T
     for t in ("0", "1/100", "3/256"):
         member = difference_mask(weissman_at(t), 2, 3) / 2
-        assert Laurent.from_dict(b.at(flint.fmpq(sympy.Rational(t).p, sympy.Rational(t).q))) == member
+        assert b.at(flint.fmpq(sympy.Rational(t).p, sympy.Rational(t).q)) == member
 
 
 def test_weissman_c2_on_the_claimed_range():
@@ -80,3 +79,20 @@ def test_spread_keeps_both_ends_and_the_count():
     assert spread(list(range(3)), 6) == [0, 1, 2]
     picked = spread(list(range(100)), 6)
     assert len(picked) == 6 and picked[0] == 0 and picked[-1] == 99 and picked == sorted(set(picked))
+
+
+def test_a_family_drops_zero_terms_and_evaluates_to_a_q_laurent():
+    fam = Laurent.from_dict({-1: X, 0: 1 - 2 * X, 1: X, 2: flint.fmpq_poly([])}, QQ_T)
+    assert fam.ring is QQ_T and fam.terms() == {-1: X, 0: 1 - 2 * X, 1: X}
+    assert Laurent.from_dict({0: flint.fmpq_poly([])}, QQ_T).is_zero()
+    assert fam.at(q(1, 4)) == Laurent.from_coeffs([q(1, 4), q(1, 2), q(1, 4)], -1)
+
+
+def test_family_from_a_scheme_file():
+    from pathlib import Path
+
+    from verify.core.loader import load_paper
+    scheme = load_paper(Path(__file__).resolve().parents[2] / "schemes" / "ko2007.toml").schemes["weissman6"]
+    fam = Laurent.from_scheme(scheme, "theta")
+    assert fam == weissman_family()
+    assert fam.at(q(3, 256)) == scheme.laurent({"theta": sympy.Rational(3, 256)})

@@ -58,3 +58,17 @@ def test_precision_is_scoped_and_roots_are_tight():
     assert bound.ball.rad() < flint.arb(2) ** -100
     spectral_radius(mats[0], prec=300)
     assert flint.ctx.prec == before
+
+
+def test_transition_matrices_over_q_t_evaluate_to_those_of_the_member():
+    from verify.analysis.jsr import _product
+    from verify.core.laurent import Laurent
+    t = flint.fmpq_poly([0, 1])
+    fam = Laurent.from_dict({-3: -t, -1: t + flint.fmpq(1, 2), 0: 1, 1: t + flint.fmpq(1, 2), 3: -t})
+    b = difference_mask(fam, 2, 2) / 2
+    for value in (flint.fmpq(1, 16), flint.fmpq(-1, 3)):
+        member = transition_matrices(b.at(value), 2)
+        family = transition_matrices(b, 2)
+        assert [mat.at(value) for mat in family] == member
+        word = (0, 1, 1)
+        assert _product(family, word).at(value) == _product(member, word)

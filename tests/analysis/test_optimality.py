@@ -5,9 +5,7 @@ import random
 
 import flint
 
-from verify.analysis.families import PolyLaurent
 from verify.analysis.optimality import (
-    _det,
     _word_certifies,
     cover_optimality,
     exponent_at,
@@ -16,6 +14,8 @@ from verify.analysis.optimality import (
     smoother_point,
     special_points,
 )
+from verify.core.laurent import Laurent
+from verify.core.polyt import QtMatrix
 
 q = flint.fmpq
 X = flint.fmpq_poly([0, 1])
@@ -24,12 +24,12 @@ C = lambda *cs: flint.fmpq_poly([q(*v) if isinstance(v, tuple) else v for v in c
 
 def four_point():
     """-w z^-3 + (1/2 + w) z^-1 + 1 + (1/2 + w) z - w z^3."""
-    return PolyLaurent({-3: C(0, -1), -1: C((1, 2), 1), 0: C(1), 1: C((1, 2), 1), 3: C(0, -1)})
+    return Laurent.from_dict({-3: C(0, -1), -1: C((1, 2), 1), 0: C(1), 1: C((1, 2), 1), 3: C(0, -1)})
 
 
 def hassan3():
     """Rules f_{3i+1} = a f_{i-1} + (2/3 - 2a) f_i + (1/3 + a) f_{i+1} and its mirror image."""
-    return PolyLaurent({-4: C(0, 1), -2: C((1, 3), 1), -1: C((2, 3), -2), 0: C(1),
+    return Laurent.from_dict({-4: C(0, 1), -2: C((1, 3), 1), -1: C((2, 3), -2), 0: C(1),
                         1: C((2, 3), -2), 2: C((1, 3), 1), 4: C(0, 1)})
 
 
@@ -87,37 +87,37 @@ def test_determinant_over_q_t_matches_point_evaluation():
         m = [[flint.fmpq_poly([rng.randint(-3, 3) for _ in range(3)]) for _ in range(size)]
              for _ in range(size)]
         m[0][0] = flint.fmpq_poly([])                     # forces a pivot swap
-        d = _det(m)
+        d = QtMatrix(m).det()
         for t in (q(0), q(1, 3), q(-2)):
             assert d(t) == flint.fmpq_mat([[c(t) for c in row] for row in m]).det()
 
 
 def test_word_certificate_needs_the_eigenvalue_on_the_whole_piece():
-    mats = [[[X]]]                                        # T(t) = [t]: rho = t
+    mats = [QtMatrix([[X]])]                              # T(t) = [t]: rho = t
     assert _word_certifies(mats, (0,), q(1, 2), q(1, 2), q(1), True, True) == 1
     assert _word_certifies(mats, (0,), q(1, 2), q(1, 4), q(1), True, True) is None
-    assert _word_certifies([[[-X]]], (0,), q(1, 2), q(1, 2), q(1), True, True) == -1
+    assert _word_certifies([QtMatrix([[-X]])], (0,), q(1, 2), q(1, 2), q(1), True, True) == -1
 
 
 def test_two_eigenvalues_above_the_target_need_a_higher_threshold():
     two, three = flint.fmpq_poly([2]), flint.fmpq_poly([3])
     zero = flint.fmpq_poly([])
-    mats = [[[two, zero], [zero, three]]]                 # det(I - T) = (1 - 2)(1 - 3) > 0
+    mats = [QtMatrix([[two, zero], [zero, three]])]       # det(I - T) = (1 - 2)(1 - 3) > 0
     assert _word_certifies(mats, (0,), q(1), q(0), q(1), True, True) == 1
 
 
 def test_families_without_factors_or_normalisation_are_not_covered():
     h = exponent_at(four_point(), 2, q(1, 16))
-    unnormalised = PolyLaurent({0: C(1), 1: C(0, 1)})
+    unnormalised = Laurent.from_dict({0: C(1), 1: C(0, 1)})
     cover = cover_optimality(unnormalised, 2, q(1, 16), h, q(0), q(1, 8), False, False)
     assert not cover.complete and "z = 1" in cover.failed[0][2]
-    no_factor = PolyLaurent({0: C(1), 1: C(1, -1), 2: C(0, 1)})       # a(-1) = 2t
+    no_factor = Laurent.from_dict({0: C(1), 1: C(1, -1), 2: C(0, 1)})       # a(-1) = 2t
     cover = cover_optimality(no_factor, 2, q(1, 16), h, q(0), q(1, 8), False, False)
     assert not cover.complete
 
 
 def test_non_interpolatory_family_is_recognised():
-    chaikin_like = PolyLaurent({-2: C(0, 1), -1: C(1, -1), 0: C(1, -1), 1: C(0, 1)})
+    chaikin_like = Laurent.from_dict({-2: C(0, 1), -1: C(1, -1), 0: C(1, -1), 1: C(0, 1)})
     assert not interpolatory_family(chaikin_like, 2)
 
 

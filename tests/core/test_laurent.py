@@ -81,6 +81,7 @@ def test_evaluate_at_zero_with_negative_powers():
 
 @given(laurent, laurent, laurent)
 def test_ring_laws(a, b, c):
+    assert (a * b) * c == a * (b * c) and (a + b) + c == a + (b + c)
     assert (a + b) * c == a * c + b * c
     assert a * b == b * a
     assert (a - a).is_zero()
@@ -114,3 +115,77 @@ def test_divmod_identity(a, m):
     q, r = a.divmod_cyclic(m)
     assert q * Laurent.cyclic(m) + r == a
     assert r.is_zero() or r.high - a.low < m - 1 or r.poly.degree() < m - 1
+
+
+# ----------------------------------------------------------------------------- over Q[t]
+from verify.core.laurent import QQ, QQ_T  # noqa: E402
+from verify.core.polyt import QtPoly  # noqa: E402
+
+T = flint.fmpq_poly([0, 1])
+qt_coeff = st.builds(lambda cs: flint.fmpq_poly([flint.fmpq(c.numerator, c.denominator) for c in cs]),
+                     st.lists(coeff, min_size=0, max_size=3))
+family = st.builds(lambda cs, low: Laurent.from_coeffs(cs, low, QQ_T),
+                   st.lists(qt_coeff, min_size=0, max_size=5), st.integers(-4, 4))
+point = st.fractions(min_value=-3, max_value=3, max_denominator=9).map(
+    lambda f: flint.fmpq(f.numerator, f.denominator))
+
+
+@given(family, family, family)
+def test_ring_laws_over_q_t(a, b, c):
+    assert (a * b) * c == a * (b * c)
+    assert (a + b) * c == a * c + b * c
+    assert a * b == b * a and (a - a).is_zero()
+
+
+@given(family, family, point)
+def test_evaluation_at_t_commutes_with_the_operations(a, b, t):
+    assert (a * b).at(t) == a.at(t) * b.at(t)
+    assert (a + b).at(t) == a.at(t) + b.at(t)
+    assert a.at(t).ring is QQ
+
+
+@given(family, laurent, point)
+def test_mixed_rings_promote_q_to_q_t(a, b, t):
+    assert (a * b).at(t) == a.at(t) * b
+    assert (b * a) == (a * b)
+
+
+@given(family, st.integers(2, 4), point)
+def test_division_over_q_t_evaluates_to_division_over_q(a, m, t):
+    quotient, remainder = a.divmod_cyclic(m)
+    assert quotient * Laurent.cyclic(m) + remainder == a
+    q_t, r_t = a.at(t).divmod_cyclic(m)
+    assert quotient.at(t) == q_t and remainder.at(t) == r_t
+
+
+@given(family, family)
+def test_canonical_equality_and_hash_over_q_t(a, b):
+    padded = Laurent(QtPoly([0, 0] + a.poly.coeffs() + [0]), a.low - 2)
+    assert padded == a and hash(padded) == hash(a) and repr(padded) == repr(a)
+    if a == b:
+        assert hash(a) == hash(b)
+
+
+@given(laurent)
+def test_a_q_polynomial_equals_its_promotion(a):
+    promoted = Laurent(QtPoly.promote(a.poly), a.low)
+    assert promoted.ring is QQ_T and promoted == a and hash(promoted) == hash(a)
+
+
+def test_repr_over_q_t_is_deterministic():
+    a = Laurent.from_dict({3: T, 1: 1 - T, 2: flint.fmpq_poly([])})
+    assert repr(a) == "Laurent([(-1)*t + 1, 0, t], lowest=1, ring=QQ[t])"
+    assert repr(a) == repr(Laurent.from_dict({1: 1 - T, 3: T}))
+    assert str(a) == "((-1)*t + 1)*z + (t)*z^3"
+
+
+def test_zero_over_q_t_is_canonical():
+    zero = Laurent.from_dict({4: flint.fmpq_poly([])}, QQ_T)
+    assert zero.is_zero() and zero.low == 0 and zero == Laurent.zero(QQ_T) == Laurent.zero()
+
+
+def test_q_only_operations_refuse_q_t():
+    with pytest.raises(TypeError):
+        Laurent.monomial(1, T).at_root_of_unity(2, 1)
+    with pytest.raises(TypeError):
+        Laurent.monomial(1, T).integer_form()

@@ -12,6 +12,10 @@ still be certified up to that end.
 
 Contractivity of (1/m) S_{k+1} for every t in the interval gives C^k for every t
 (Dyn-Levin 2002), provided the sub-mask sums are 1 for every t (checked exactly).
+
+The family is a Laurent polynomial over Q[t] (``Laurent.from_scheme``); the difference scheme,
+the iterated symbol and its residue classes are the same functions as for one mask
+(symbol.py, norms.py), applied over that ring.
 """
 from __future__ import annotations
 
@@ -19,13 +23,13 @@ import itertools
 from dataclasses import dataclass, field
 
 import flint
-import sympy
 
-from ..core.laurent import to_fmpq
+from ..core.laurent import Laurent
+from .norms import iterated_symbol
+from .symbol import NotDivisible, difference_scheme, residue_classes, submask_sums
 
-__all__ = ["PolyLaurent", "RangeResult", "certify_smoothness_range", "range_texts", "bracket_text",
-           "sturm_count", "spread",
-           "difference_family", "iterated_family", "norm_below_one"]
+__all__ = ["RangeResult", "certify_smoothness_range", "range_texts", "bracket_text",
+           "sturm_count", "sign_on", "positive_on", "spread", "norm_below_one"]
 
 X = flint.fmpq_poly([0, 1])
 
@@ -100,102 +104,23 @@ def spread(pieces: list, count: int = 6) -> list:
 
 
 # ----------------------------------------------------------------------------- algebra
-class PolyLaurent:
-    """sum_i c_i(t) z^i with c_i in Q[t] (fmpq_poly), as {i: c_i}."""
-
-    __slots__ = ("terms",)
-
-    def __init__(self, terms: dict[int, flint.fmpq_poly]):
-        self.terms = {i: c for i, c in terms.items() if not c.is_zero()}
-
-    @classmethod
-    def from_scheme(cls, scheme, parameter: str, fixed=None) -> "PolyLaurent":
-        t = scheme.parameters[parameter].symbol
-        subs = {scheme.parameters[k].symbol: v for k, v in (fixed or {}).items()}
-        terms = {}
-        for i, expr in scheme.mask.items():
-            e = sympy.expand(expr.subs(subs)) if subs else expr
-            poly = sympy.Poly(e, t)
-            if not all(c.is_Rational for c in poly.all_coeffs()) or (e.free_symbols - {t}):
-                raise ValueError(f"mask coefficient a_{i} is not a polynomial in {parameter} with "
-                                 "rational coefficients")
-            terms[i] = flint.fmpq_poly([to_fmpq(c) for c in reversed(poly.all_coeffs())])
-        return cls(terms)
-
-    def __mul__(self, other: "PolyLaurent") -> "PolyLaurent":
-        out: dict[int, flint.fmpq_poly] = {}
-        for i, c in self.terms.items():
-            for j, d in other.terms.items():
-                out[i + j] = out.get(i + j, flint.fmpq_poly([])) + c * d
-        return PolyLaurent(out)
-
-    def scale(self, s) -> "PolyLaurent":
-        return PolyLaurent({i: c * s for i, c in self.terms.items()})
-
-    def shift(self, k: int) -> "PolyLaurent":
-        return PolyLaurent({i + k: c for i, c in self.terms.items()})
-
-    def substitute_power(self, m: int) -> "PolyLaurent":
-        return PolyLaurent({i * m: c for i, c in self.terms.items()})
-
-    def divmod_cyclic(self, m: int) -> tuple["PolyLaurent", list[flint.fmpq_poly]]:
-        """Division by 1 + z + ... + z^(m-1) over Q[t]: the quotient and the nonzero
-        coefficients of the remainder (synthetic division from the top)."""
-        if not self.terms:
-            return PolyLaurent({}), []
-        lo, hi = min(self.terms), max(self.terms)
-        rem = {i: self.terms.get(i, flint.fmpq_poly([])) for i in range(lo, hi + 1)}
-        quotient = {}
-        for top in range(hi, lo + m - 2, -1):
-            q = rem[top]
-            if q.is_zero():
-                continue
-            deg = top - (m - 1)
-            quotient[deg] = q
-            for j in range(m):
-                rem[deg + j] = rem[deg + j] - q
-        remainder = [rem[i] for i in range(lo, min(lo + m - 1, hi + 1)) if not rem[i].is_zero()]
-        return PolyLaurent(quotient), remainder
-
-    def divide_cyclic(self, m: int) -> "PolyLaurent | None":
-        """Exact division by 1 + z + ... + z^(m-1) over Q[t]; None if a remainder is left."""
-        quotient, remainder = self.divmod_cyclic(m)
-        return None if remainder else quotient
-
-    def at(self, value) -> dict[int, flint.fmpq]:
-        return {i: c(value) for i, c in self.terms.items()}
-
-
-def difference_family(a: PolyLaurent, m: int, n: int) -> PolyLaurent | None:
-    """(1/m) S_n for the family: (m z^(m-1)/(1+...+z^(m-1)))^n a / m, or None."""
-    current = a
-    for _ in range(n):
-        q = current.divide_cyclic(m)
-        if q is None:
-            return None
-        current = q.shift(m - 1).scale(m)
-    return current.scale(flint.fmpq(1, m))
-
-
-def iterated_family(b: PolyLaurent, m: int, steps: int) -> PolyLaurent:
-    result = b
-    for _ in range(1, steps):
-        result = b * result.substitute_power(m)
-    return result
-
-
 # ----------------------------------------------------------------------------- certification
-def _classes(bl: PolyLaurent, modulus: int) -> list[list[flint.fmpq_poly]]:
-    groups: dict[int, list] = {}
-    for i, c in bl.terms.items():
-        groups.setdefault(i % modulus, []).append(c)
-    return list(groups.values())
+def norm_below_one(bl: Laurent, modulus: int, lo, hi, open_lo: bool, open_hi: bool,
+                   max_patterns: int = 3) -> bool | None:
+    """True if ||.|| < 1 on the interval, False if some class sum reaches 1, None: split.
 
-
-def norm_below_one(bl: PolyLaurent, modulus: int, lo, hi, open_lo: bool, open_hi: bool,
-                   max_patterns: int = 3):
-    """True if ||.|| < 1 on the interval, False if some class sum reaches 1, None: split."""
-    for coeffs in _classes(bl, modulus):
+    The exact sums at the midpoint come first: a class whose sum there is >= 1 decides False
+    at once, and the others are checked largest first, where a failure is likeliest (the
+    answer True does not depend on the order; the Sturm checks are the cost)."""
+    mid = (lo + hi) / 2
+    classes = []
+    for terms in residue_classes(bl, modulus).values():
+        at_mid = sum((abs(c(mid)) for c in terms.values()), flint.fmpq(0))
+        if at_mid >= 1:
+            return False
+        classes.append((at_mid, list(terms.values())))
+    classes.sort(key=lambda entry: entry[0], reverse=True)
+    for _, coeffs in classes:
         fixed, loose = flint.fmpq_poly([]), []
         for c in coeffs:
             s = sign_on(c, lo, hi)
@@ -227,7 +152,7 @@ class RangeResult:
         return not self.failed
 
     def merged(self) -> list[tuple]:
-        out = []
+        out: list[tuple] = []
         for lo, hi, _ in sorted(self.certified, key=lambda c: c[0]):
             if out and out[-1][1] == lo:
                 out[-1] = (out[-1][0], hi)
@@ -258,7 +183,7 @@ def range_texts(res: RangeResult, lo, hi, open_lo: bool, open_hi: bool,
     merged = res.merged()
     covered = {x for a, b in merged for x in (a, b)}
     certified = [text(a, b, not (a == lo and open_lo), not (b == hi and open_hi)) for a, b in merged]
-    failed = []
+    failed: list[tuple] = []
     for a, b, _ in sorted(res.failed, key=lambda f: f[0]):
         if failed and failed[-1][1] == a:
             failed[-1] = (failed[-1][0], b)
@@ -269,20 +194,18 @@ def range_texts(res: RangeResult, lo, hi, open_lo: bool, open_hi: bool,
     return certified, uncertified
 
 
-def certify_smoothness_range(a: PolyLaurent, m: int, k: int, lo, hi, open_lo: bool,
+def certify_smoothness_range(a: Laurent, m: int, k: int, lo, hi, open_lo: bool,
                              open_hi: bool, max_steps: int = 8, min_width=flint.fmpq(1, 10 ** 6),
                              max_intervals: int = 120, max_classes: int = 2 ** 12,
                              parameter: str = "t") -> RangeResult:
     """Certify C^k on the parameter interval by contractivity of (1/m) S_(k+1)."""
     result = RangeResult(parameter, k + 1)
-    sums = [flint.fmpq_poly([])] * m
-    for i, c in a.terms.items():
-        sums[i % m] = sums[i % m] + c
-    if any(s != 1 for s in sums):
+    if any(s != 1 for s in submask_sums(a, m)):
         result.failed.append((lo, hi, "the sub-mask sums are not identically 1 in the parameter"))
         return result
-    b = difference_family(a, m, k + 1)
-    if b is None:
+    try:
+        b = difference_scheme(a, m, k + 1)
+    except NotDivisible:
         result.failed.append((lo, hi, f"(1+...+z^{m - 1})^{k + 1} does not divide the symbol "
                                       "for every parameter value"))
         return result
@@ -296,7 +219,7 @@ def certify_smoothness_range(a: PolyLaurent, m: int, k: int, lo, hi, open_lo: bo
             if m ** L > max_classes:          # polynomial class sums get expensive beyond this
                 break
             if L not in powers:
-                powers[L] = iterated_family(b, m, L)
+                powers[L] = iterated_symbol(b, m, L)
             verdict = norm_below_one(powers[L], m ** L, a_lo, a_hi, o_lo, o_hi)
             if verdict:
                 result.certified.append((a_lo, a_hi, L))

@@ -13,6 +13,10 @@ product is enclosed from its characteristic polynomial with python-flint's certi
 complex root isolation; eigenvalues on the unit circle that are roots of unity are
 recognised exactly through cyclotomic factors, so rho = 1 is decided, not guessed.
 
+transition_matrices and the word products are written once over the Laurent type: over Q they
+are fmpq_mat, over Q[t] (a one-parameter family) QtMatrix with polynomial entries, evaluated
+at a parameter value with ``.at(t)`` (optimality.py).
+
 >>> from verify.core.laurent import Laurent
 >>> b = Laurent.from_coeffs([1, 1], lowest=0)          # S_b is the identity-like scheme
 >>> bound = jsr_lower_bound(transition_matrices(b, 2), max_length=2)
@@ -23,6 +27,7 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
+from typing import cast
 
 import flint
 
@@ -45,16 +50,18 @@ def window_size(lo: int, hi: int, m: int) -> tuple[int, int]:
         n += 1
 
 
-def transition_matrices(b: Laurent, m: int) -> list[flint.fmpq_mat]:
-    """[T_0, ..., T_{m-1}] of the scheme with symbol b (see the module docstring)."""
+def transition_matrices(b: Laurent, m: int) -> list:
+    """[T_0, ..., T_{m-1}] of the scheme with symbol b (see the module docstring), over b's
+    ring: fmpq_mat over Q, QtMatrix over Q[t]."""
     check_arity(m)
     if b.is_zero():
         raise ValueError("the zero symbol has no transition matrices")
     n, t0 = window_size(b.low, b.high, m)
+    matrix = b.ring.matrix
     mats = []
     for e in range(m):
         entries = [b[e + s - m * (t + t0)] for s in range(n) for t in range(n)]
-        mats.append(flint.fmpq_mat(n, n, entries))
+        mats.append(matrix(n, entries))
     return mats
 
 
@@ -86,22 +93,28 @@ def _max_enclosure(balls: list[flint.arb]) -> flint.arb:
     return lo.union(hi)
 
 
+def complex_roots(p) -> list[tuple[flint.acb, int]]:
+    """The roots of an fmpq_poly / fmpz_poly with their multiplicities (python-flint 0.9's
+    stubs declare list[acb]; the call returns (root, multiplicity) pairs)."""
+    return cast(list[tuple[flint.acb, int]], p.complex_roots())
+
+
 def spectral_radius(t: flint.fmpq_mat, prec: int = 128) -> SpectralRadius:
     """Certified enclosure of the spectral radius of an exact rational matrix."""
     with working_precision(prec):
         charpoly = t.charpoly()
         numer = charpoly.numer()
-        moduli = [abs(r) for r, _ in charpoly.complex_roots()]
+        moduli = [abs(r) for r, _ in complex_roots(charpoly)]
         radius = _max_enclosure(moduli)
         exactly_one = False
         if radius.overlaps(flint.arb(1)):
             # Unimodular eigenvalues of a rational matrix at the top: decide exactly.
             factors = numer.factor()[1]
             unimodular = any(f.is_cyclotomic() for f, _ in factors)
-            others = []
+            others: list[flint.arb] = []
             for f, _ in factors:
                 if not f.is_cyclotomic():
-                    others.extend(abs(r) for r, _ in f.complex_roots())
+                    others.extend(abs(r) for r, _ in complex_roots(f))
             if unimodular and all(o < 1 for o in others):
                 exactly_one = True
                 radius = flint.arb(1)
@@ -129,6 +142,7 @@ class JSRLowerBound:
 
 
 def _product(mats, word):
+    """T_{w_L} ... T_{w_1} for the word w = (w_1, ..., w_L), over either ring."""
     result = mats[word[0]]
     for e in word[1:]:
         result = mats[e] * result
@@ -167,4 +181,7 @@ def jsr_lower_bound(mats: list[flint.fmpq_mat], max_length: int = 6,
                     best = JSRLowerBound(word, rad, ball, tried, max_length)
                 if stop_above_one and rad.compare_one() == 1:
                     return JSRLowerBound(word, rad, ball, tried, max_length)   # the certificate
+    if best is None:
+        raise ValueError(f"no word to try: max_length must be >= 1 and there must be a matrix, "
+                         f"got {max_length} and {m}")
     return JSRLowerBound(best.word, best.radius, best.ball, tried, max_length)

@@ -16,6 +16,9 @@ with Sturm sequences.  The pieces next to p close with equality at p when rho_p 
 work are bisected.  Parameter values where the mask gains a smoothing factor (the common
 roots of the division remainders) are split off and checked one by one with the exact
 analysis at that value, because there alpha is not given by the n-factor formula.
+
+The family is a Laurent polynomial over Q[t]; its factor chain, transition matrices (QtMatrix)
+and word products are the functions of symbol.py and jsr.py that also serve a single mask.
 """
 from __future__ import annotations
 
@@ -25,13 +28,15 @@ from fractions import Fraction
 import flint
 
 from ..core.laurent import Laurent, to_fmpq
+from ..core.polyt import QtMatrix
 from ..core.precision import working_precision
-from .families import PolyLaurent, _strip_end_roots, sign_on, spread, sturm_count
+from .families import _strip_end_roots, sign_on, spread, sturm_count
 from .holder import HolderExponent, holder_exponent
-from .jsr import jsr_lower_bound, window_size
+from .jsr import _product, complex_roots, jsr_lower_bound, transition_matrices
+from .symbol import factor_chain, interpolating_residue
 
-__all__ = ["OptimalityCovering", "generic_factors", "special_points", "transition_family",
-           "cover_optimality", "exponent_at"]
+__all__ = ["OptimalityCovering", "generic_factors", "special_points", "cover_optimality", "exponent_at",
+           "interpolatory_family", "smoother_point", "SAMPLE_BUDGET"]
 
 ZERO = flint.fmpq_poly([])
 ONE = flint.fmpq_poly([1])
@@ -40,24 +45,21 @@ MAX_MATRIX = 24              # polynomial determinants of larger transition matr
 
 
 # ----------------------------------------------------------------------------- algebra
-def generic_factors(a: PolyLaurent, m: int) -> tuple[int, PolyLaurent]:
-    """(n, c): (1+...+z^(m-1))^n divides a for every t, and c = the n-th quotient stage.
-    No cap: a capped count would make every member's n-factor exponent look <= n and hide
-    the values that gain more factors (each division lowers the degree, so this ends)."""
-    current, n = a, 0
-    while current.terms:
-        q = current.divide_cyclic(m)
-        if q is None:
-            break
-        current, n = q.shift(m - 1).scale(m), n + 1
-    return n, current
+def generic_factors(a: Laurent, m: int) -> tuple[int, Laurent]:
+    """(n, c): (1+...+z^(m-1))^n divides a for every t, and c = the n-th quotient stage
+    (the factor chain over Q[t], symbol.py).  No cap: a capped count would make every member's
+    n-factor exponent look <= n and hide the values that gain more factors."""
+    if a.is_zero():
+        return 0, a
+    chain = factor_chain(a, m)
+    return chain.factors, chain.masks[-1]
 
 
-def special_points(stage: PolyLaurent, m: int, lo, hi) -> tuple[list[flint.fmpq], int]:
+def special_points(stage: Laurent, m: int, lo, hi) -> tuple[list[flint.fmpq], int]:
     """Rational t in [lo, hi] where one more smoothing factor divides, and how many
     irrational such t lie there (the gcd of the remainders has them as roots)."""
     g = ZERO
-    for r in stage.divmod_cyclic(m)[1]:
+    for r in stage.divmod_cyclic(m)[1].terms().values():
         g = r if g.is_zero() else g.gcd(r)
     if g.is_zero() or g.degree() <= 0:
         return [], 0
@@ -78,45 +80,8 @@ def special_points(stage: PolyLaurent, m: int, lo, hi) -> tuple[list[flint.fmpq]
     return sorted(rational), irrational
 
 
-def transition_family(b: PolyLaurent, m: int) -> list[list[list[flint.fmpq_poly]]]:
-    """[T_0(t), ..., T_{m-1}(t)] as matrices of polynomials (same layout as jsr.py)."""
-    n, t0 = window_size(min(b.terms), max(b.terms), m)
-    return [[[b.terms.get(e + s - m * (t + t0), ZERO) for t in range(n)] for s in range(n)]
-            for e in range(m)]
-
-
-def _mat_mul(x, y):
-    n = len(x)
-    return [[sum((x[i][k] * y[k][j] for k in range(n)), ZERO) for j in range(n)] for i in range(n)]
-
-
-def _word_product(mats, word):
-    result = mats[word[0]]
-    for e in word[1:]:
-        result = _mat_mul(mats[e], result)
-    return result
-
-
-def _det(matrix) -> flint.fmpq_poly:
-    """Determinant over Q[t] by Bareiss's fraction-free elimination (divisions are exact)."""
-    a = [row[:] for row in matrix]
-    n, sign, previous = len(a), 1, ONE
-    for k in range(n - 1):
-        if a[k][k].is_zero():
-            swap = next((i for i in range(k + 1, n) if not a[i][k].is_zero()), None)
-            if swap is None:
-                return ZERO
-            a[k], a[swap] = a[swap], a[k]
-            sign = -sign
-        for i in range(k + 1, n):
-            for j in range(k + 1, n):
-                a[i][j] = (a[i][j] * a[k][k] - a[i][k] * a[k][j]) // previous
-        previous = a[k][k]
-    return a[-1][-1] * sign
-
-
-def _at(mats, value) -> list[flint.fmpq_mat]:
-    return [flint.fmpq_mat([[c(value) for c in row] for row in mat]) for mat in mats]
+def _at(mats: list[QtMatrix], value) -> list[flint.fmpq_mat]:
+    return [mat.at(value) for mat in mats]
 
 
 # A search budget for samples and witnesses: certified, but a looser box than the default
@@ -124,10 +89,9 @@ def _at(mats, value) -> list[flint.fmpq_mat]:
 SAMPLE_BUDGET = {"max_word_length": 4, "max_depth": 10, "max_products": 400}
 
 
-def exponent_at(scheme_family: PolyLaurent, m: int, value, quick: bool = False) -> HolderExponent:
+def exponent_at(scheme_family: Laurent, m: int, value, quick: bool = False) -> HolderExponent:
     """Rioul's exponent of the family member at a rational parameter value (holder.py)."""
-    terms = {i: c for i, c in scheme_family.at(flint.fmpq(value)).items() if c != 0}
-    return holder_exponent(Laurent.from_dict(terms), m, **(SAMPLE_BUDGET if quick else {}))
+    return holder_exponent(scheme_family.at(flint.fmpq(value)), m, **(SAMPLE_BUDGET if quick else {}))
 
 
 # ----------------------------------------------------------------------------- covering
@@ -152,22 +116,22 @@ def _thresholds(product_at_middle: flint.fmpq_mat, r: flint.fmpq, sign: int) -> 
     """r, then a rational between the largest real eigenvalue (times sign) at the piece's
     middle and the next one: chi(r) <= 0 only sees an odd number of eigenvalues above r, so
     two eigenvalues above r need a higher threshold (any threshold >= r is sound)."""
-    roots = product_at_middle.charpoly().numer().complex_roots()
+    roots = complex_roots(product_at_middle.charpoly().numer())
     values = sorted({round(sign * float(e.real.mid()), 12) for e, _ in roots
                      if e.imag.contains(0)}, reverse=True)
     out = [r]
     if values and values[0] > float(r):
         below = max(values[1], float(r)) if len(values) > 1 else float(r)
-        guess = Fraction((values[0] + below) / 2).limit_denominator(10 ** 6)
-        guess = flint.fmpq(guess.numerator, guess.denominator)
+        near = Fraction((values[0] + below) / 2).limit_denominator(10 ** 6)
+        guess = flint.fmpq(near.numerator, near.denominator)
         if guess > r:
             out.append(guess)
     return out
 
 
-def _word_certifies(mats, word, r: flint.fmpq, lo, hi, check_lo: bool, check_hi: bool):
+def _word_certifies(mats: list[QtMatrix], word, r: flint.fmpq, lo, hi, check_lo: bool, check_hi: bool):
     """+1 / -1: T_w(t) has an eigenvalue >= r / <= -r for every t in the piece; else None."""
-    product = _word_product(mats, word)
+    product = _product(mats, word)
     d = len(product)
     try:
         middle = _at([product], (lo + hi) / 2)[0]
@@ -178,7 +142,7 @@ def _word_certifies(mats, word, r: flint.fmpq, lo, hi, check_lo: bool, check_hi:
         for threshold in candidates:
             shifted = [[(ONE * threshold if i == j else ZERO) - product[i][j] * sign
                         for j in range(d)] for i in range(d)]
-            p = _det(shifted)          # det(x I - sign T_w(t)) is monic in x: <= 0 suffices
+            p = QtMatrix(shifted).det()      # det(x I - sign T_w(t)) is monic in x: <= 0 suffices
             if sign_on(p, lo, hi) not in (0, -1):
                 continue
             if (check_lo and p(lo) > 0) or (check_hi and p(hi) > 0):
@@ -187,20 +151,20 @@ def _word_certifies(mats, word, r: flint.fmpq, lo, hi, check_lo: bool, check_hi:
     return None
 
 
-def cover_optimality(a: PolyLaurent, m: int, p, alpha_p: HolderExponent, lo, hi,
+def cover_optimality(a: Laurent, m: int, p, alpha_p: HolderExponent, lo, hi,
                      lo_closed: bool, hi_closed: bool, min_width=flint.fmpq(1, 10 ** 5),
                      max_intervals: int = 200) -> OptimalityCovering:
     """Certify alpha(t) <= alpha(p) for every t of the range, piece by piece."""
     p, lo, hi = flint.fmpq(p), flint.fmpq(lo), flint.fmpq(hi)
     n, stage = generic_factors(a, m)
     cover = OptimalityCovering(n, None)
-    if sum(a.terms.values(), ZERO) != m:
+    if a.value_at_one() != m:
         cover.failed.append((lo, hi, f"the symbol at z = 1 is not {m} for every parameter value"))
         return cover
     if n == 0:
         cover.failed.append((lo, hi, "the family has no smoothing factor for every parameter value"))
         return cover
-    mats = transition_family(stage.scale(flint.fmpq(1, m)), m)      # (1/m) S_n
+    mats = transition_matrices(stage / m, m)      # (1/m) S_n, over Q[t]
     if len(mats[0]) > MAX_MATRIX:
         cover.failed.append((lo, hi, f"transition matrices of size {len(mats[0])} (more than "
                                      f"{MAX_MATRIX}) are not covered"))
@@ -254,17 +218,13 @@ def _rational_above(ball: flint.arb) -> flint.fmpq:
     return flint.fmpq(man) * flint.fmpq(2) ** exp if exp >= 0 else flint.fmpq(man, 2 ** -exp)
 
 
-def interpolatory_family(a: PolyLaurent, m: int) -> bool:
+def interpolatory_family(a: Laurent, m: int) -> bool:
     """One rule copies an old point for every parameter value (so the basic limit function
     interpolates, its shifts are stable, and Rioul's exponent is its Hoelder exponent)."""
-    for r in range(m):
-        terms = [c for i, c in a.terms.items() if (i - r) % m == 0]
-        if len(terms) == 1 and terms[0] == ONE:
-            return True
-    return False
+    return interpolating_residue(a, m) is not None
 
 
-def smoother_point(a: PolyLaurent, m: int, alpha_p: HolderExponent, cover: OptimalityCovering,
+def smoother_point(a: Laurent, m: int, alpha_p: HolderExponent, cover: OptimalityCovering,
                    tries: int = 6):
     """(t, exponent) with alpha(t) > alpha(p) certified: a special value of the covering, or
     the midpoint of one of the pieces it did not close; None if none is found."""

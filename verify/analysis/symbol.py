@@ -10,6 +10,10 @@ CAGD 19 (2002) for the ternary case):
 * the divided-difference schemes a_n(z) = (m z^(m-1) / (1 + ... + z^(m-1)))^n a(z);
 * the interpolating test a_{r + m j} = delta_{j, j0}.
 
+Every function but symbol_values is written once over the Laurent type and serves both of its
+coefficient rings: a mask over Q, and a one-parameter family over Q[t], where "divides" and
+"equals" hold identically in the parameter.
+
 >>> from verify.core.laurent import Laurent
 >>> chaikin = Laurent.from_coeffs([1, 3, 3, 1], lowest=-2) / 4
 >>> submask_sums(chaikin, 2)
@@ -18,17 +22,29 @@ CAGD 19 (2002) for the ternary case):
 3
 >>> difference_mask(chaikin, 2, 1)
 Laurent([1/2, 1, 1/2], lowest=-1)
+
+Over Q[t], the same functions for the family (1 + z)^2 (t + (1 - 2 t) z + t z^2) / (2 z^2):
+
+>>> import flint
+>>> t = flint.fmpq_poly([0, 1])
+>>> fam = Laurent.from_coeffs([1, 2, 1], -2) * Laurent.from_dict({0: t, 1: 1 - 2 * t, 2: t}) / 2
+>>> submask_sums(fam, 2)
+[1, 1]
+>>> smoothing_factor_count(fam, 2), difference_scheme(fam, 2, 2)
+(2, Laurent([t, (-2)*t + 1, t], lowest=0, ring=QQ[t]))
+>>> difference_scheme(fam, 2, 2).at(flint.fmpq(1, 4)) == difference_scheme(fam.at(flint.fmpq(1, 4)), 2, 2)
+True
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
-
-import flint
+from typing import Any
 
 from ..core.laurent import CyclotomicNumber, Laurent
 
-__all__ = ["submask_sums", "symbol_values", "smoothing_factor_count", "difference_mask",
-           "NotDivisible", "interpolating_residue", "check_arity"]
+__all__ = ["submask_sums", "symbol_values", "smoothing_factor_count", "difference_mask", "difference_scheme",
+           "NotDivisible", "interpolating_residue", "residue_classes", "check_arity", "FactorChain",
+           "factor_chain"]
 
 
 class NotDivisible(ArithmeticError):
@@ -46,10 +62,19 @@ def check_arity(m: int) -> None:
         raise ValueError(f"arity must be an integer >= 2, got {m!r}")
 
 
-def submask_sums(a: Laurent, m: int) -> list[flint.fmpq]:
-    """[sum_j a_{r + m j} for r = 0 .. m-1]."""
+def residue_classes(a: Laurent, modulus: int) -> dict[int, dict[int, Any]]:
+    """{r: {i: a_i for the nonzero a_i with i = r mod modulus}}, classes without terms left out
+    (the rows of the transition matrices, the sums of ||S^L|| over the classes of a^[L])."""
+    classes: dict[int, dict[int, Any]] = {}
+    for i, c in a.terms().items():
+        classes.setdefault(i % modulus, {})[i] = c
+    return classes
+
+
+def submask_sums(a: Laurent, m: int) -> list:
+    """[sum_j a_{r + m j} for r = 0 .. m-1] (rationals over Q, polynomials in t over Q[t])."""
     check_arity(m)
-    sums = [flint.fmpq(0)] * m
+    sums = [a.ring.zero] * m
     for i, c in a.terms().items():
         sums[i % m] += c
     return sums
@@ -74,14 +99,21 @@ def difference_mask(a: Laurent, m: int, n: int) -> Laurent:
     return chain.masks[n]
 
 
-def interpolating_residue(a: Laurent, m: int):
+def difference_scheme(a: Laurent, m: int, n: int) -> Laurent:
+    """The symbol of (1/m) S_n, a_n(z) / m, whose contractivity gives C^(n-1); raises NotDivisible."""
+    return difference_mask(a, m, n) / m
+
+
+def interpolating_residue(a: Laurent, m: int) -> tuple[int, int] | None:
     """The residue r and index i0 with a_{r + m j} = delta_{j, j0}, or None.
 
-    A scheme is interpolating when one of its rules copies an old point.
+    A scheme is interpolating when one of its rules copies an old point (over Q[t]: for every
+    parameter value).
     """
     check_arity(m)
+    classes = residue_classes(a, m)
     for r in range(m):
-        terms = {i: c for i, c in a.terms().items() if (i - r) % m == 0}
+        terms = classes.get(r, {})
         if len(terms) == 1:
             (i, c), = terms.items()
             if c == 1:
@@ -94,7 +126,7 @@ class FactorChain:
     """The chain a = a_0, a_1, ..., a_k of divided-difference symbols."""
     arity: int
     masks: tuple[Laurent, ...]
-    blocked_remainder: Laurent | None   # remainder when dividing a_k once more
+    blocked_remainder: Laurent          # the nonzero remainder when dividing a_k once more
 
     @property
     def factors(self) -> int:
@@ -104,17 +136,15 @@ class FactorChain:
 def factor_chain(a: Laurent, m: int) -> FactorChain:
     """All divided-difference symbols that exist, plus the remainder that stops the chain.
 
-    There are at most deg(a)/(m-1) of them, so no cap is needed.
+    There are at most deg(a)/(m-1) of them, so no cap is needed.  Over Q[t] the factors are
+    those that divide for every parameter value (the remainder is not identically zero).
     """
     check_arity(m)
     if a.is_zero():
         raise ValueError("the zero symbol has no smoothing factors")
     masks = [a]
-    remainder = None
     while True:
         q, r = masks[-1].divmod_cyclic(m)
         if not r.is_zero():
-            remainder = r
-            break
+            return FactorChain(m, tuple(masks), r)
         masks.append(q * Laurent.monomial(m - 1, m))
-    return FactorChain(m, tuple(masks), remainder)
