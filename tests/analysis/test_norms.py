@@ -58,3 +58,10 @@ def test_contractivity_search_stops_at_first_success(dd4):
     b = difference_mask(dd4, 2, 2) / 2
     result = contractivity_search(b, 2, 10)
     assert result.contractive_at == 2 and len(result.norms) == 2   # ||.|| = 1 at L = 1
+
+
+def test_reprs_show_the_exact_norms(dd4):
+    b = Laurent.from_coeffs([1, 2, 1], -1) / 4
+    assert repr(iterated_norm(b, 2, 3)) == "IteratedNorm(m=2, L=3, value=1/8)"
+    assert repr(contractivity_search(Laurent.from_coeffs([1, 1]), 2, 3)) == (
+        "ContractivityResult(m=2, not contractive for L = 1..3; least norm 1 at L = 1)")

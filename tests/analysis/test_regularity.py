@@ -153,3 +153,26 @@ def test_beyond_max_class_the_exponent_decides_and_otherwise_names_the_budget(mo
     monkeypatch.setattr(type(r), "exponent", property(lambda self: wide))
     d = r.decide(3)
     assert d.holds is None and "--max-class" in d.hint
+
+
+# --- what a notebook user sees ------------------------------------------------------------
+def test_decision_reprs_show_the_answer_and_the_exact_values():
+    cubic = reg(bspline(2, 3))
+    assert repr(cubic.decide(2)) == "ClassDecision(C^2 holds, exact)"
+    assert repr(cubic.maximal(3)) == "ClassDecision(C^3 fails, exact)"       # not C^3 already
+    assert repr(cubic.exponent) == "Exponent(alpha = 3 exactly)"
+    assert repr(cubic.approximation) == "Approximation(order=2, converges, step reproduction degree 1)"
+    # a budget too small for C^1: undecided, with what to raise
+    small = reg(four_point(flint.fmpq(1, 16)), max_steps=1, max_word_length=1)
+    decision = small.decide(1)
+    assert decision.holds is None and repr(decision).startswith("ClassDecision(C^1 undecided, none, hint: ")
+    # a width-only enclosure prints as an outward-rounded interval
+    e = reg(four_point(flint.fmpq(1, 20))).exponent
+    text = repr(e)
+    assert text.startswith("Exponent(alpha ") and "0x" not in text
+    assert ("exactly" in text) == (e.exact_form is not None)
+
+
+def test_unstable_exponent_says_it_is_the_generators():
+    e = reg(Laurent.from_coeffs([1, 2, 1]) * BOX3 / 4).exponent
+    assert repr(e) == "Exponent(alpha = 2 exactly, of the stable generator)"

@@ -41,3 +41,10 @@ def test_conti_hormann_agrees_with_one_step_simulation(name, request):
 
 def test_ko_reproduces_cubics_not_quartics(ko_mask):
     assert reproduction_degree(ko_mask, 3) == 3
+
+
+def test_reprs(dd4):
+    from verify.analysis.reproduction import limit_reproduction, reproduction_report
+    assert repr(reproduction_report(dd4, 2)) == "ReproductionReport(tau=0, generation=3, reproduction=3)"
+    assert repr(limit_reproduction(dd4, 2)) == (
+        "LimitReproduction(generation=3, reproduction=3, strang_fix_order=4)")

@@ -10,7 +10,6 @@ The truth of every example is established here independently of the module:
   polyphase gcd or the cyclotomic reduction used by the module.
 """
 from fractions import Fraction
-from math import gcd
 
 import flint
 import mpmath
@@ -28,7 +27,6 @@ from verify.analysis.stability import (
     polyphase_gcd,
     shift_stability,
     stable_generator,
-    unit_circle_root_count,
 )
 from verify.core.laurent import Laurent, cyclotomic_poly
 
@@ -341,40 +339,6 @@ def test_senary_cycle_needs_every_divisor():
     assert shift_stability(partial, 6).stable and oracle(partial, 6)[0]
 
 
-# ----------------------------------------------------------------- unit-circle counts
-def _euler_phi(n):
-    return sum(1 for k in range(1, n + 1) if gcd(k, n) == 1)
-
-
-@pytest.mark.parametrize("n", range(1, 31))
-def test_cyclotomic_polynomials_have_all_roots_on_the_circle(n):
-    count, _ = unit_circle_root_count(flint.fmpz_poly.cyclotomic(n))
-    assert count == _euler_phi(n)
-
-
-def test_lehmer_polynomial_has_eight_roots_on_the_circle():
-    # Lehmer's polynomial: Salem, irreducible, self-reciprocal of degree 10 with two real
-    # roots off the circle (Lehmer's number 1.17628... and its inverse) and 8 on it.
-    lehmer = flint.fmpz_poly([1, 1, 0, -1, -1, -1, -1, -1, 0, 1, 1])
-    assert len(lehmer.factor()[1]) == 1
-    count, why = unit_circle_root_count(lehmer)
-    assert count == 8 and "Sturm" in why
-    with mpmath.workdps(30):
-        roots = mpmath.polyroots([int(c) for c in reversed(lehmer.coeffs())], maxsteps=200,
-                                 extraprec=200)
-        assert sum(1 for r in roots if abs(abs(r) - 1) < 1e-20) == 8
-
-
-@pytest.mark.parametrize("coeffs, expected", [([1, -3, 1], 0), ([5, -6, 5], 2), ([1, 1], 1),
-                                              ([-2, 1], 0), ([2, 1, 2], 2), ([1, 3, 1], 0),
-                                              ([1, 0, -1, 0, 1], 4), ([2, -5, 2], 0)])
-def test_unit_circle_counts_small(coeffs, expected):
-    p = flint.fmpz_poly(coeffs)
-    # [2, -5, 2] = (2x - 1)(x - 2) is reducible: count its factors
-    total = sum(unit_circle_root_count(f)[0] for f, _e in p.factor()[1])
-    assert total == expected
-
-
 # --------------------------------------------------------------------- bad inputs
 def test_rejects_unnormalised_mask():
     with pytest.raises(ValueError, match=r"a\(1\) = m = 2.*got a\(1\) = 4"):
@@ -455,3 +419,11 @@ def test_decision_agrees_with_the_numerical_bad_set(case):
     assert (r.stable, r.linearly_independent) == oracle(a, m)
     if not r.stable:
         check_generator(a, m)
+
+
+def test_reprs_name_the_decision_and_its_causes():
+    a = L([1, 2, 1]) * L([1, 0, 0, 1]) / 4                   # hat * box3: the cycle {w, w^2}
+    assert repr(shift_stability(a, 2)) == "ShiftStability(not stable, not linearly independent, cycle n = 3)"
+    assert repr(shift_stability(DD4, 2)) == "ShiftStability(stable, linearly independent)"
+    g = stable_generator(a, 2)
+    assert repr(g) == f"StableGenerator(b={g.b!r}, c={g.c!r}, 1 factor(s) removed)"

@@ -45,3 +45,44 @@ def test_small_budget_leaves_the_question_open(dd4):
 def test_approximation_order(ko_mask, chaikin):
     assert StationaryAnalysis(ko_mask, 3).approximation_order == 4
     assert StationaryAnalysis(chaikin, 2).approximation_order == 2
+
+
+# --- the facade computes each piece once and hands it to the Hoelder enclosure -----------
+def test_holder_from_the_cache_equals_the_bare_mask_enclosure(ko_mask, dd4):
+    from verify.analysis.holder import holder_exponent
+    for a, m in ((ko_mask, 3), (dd4, 2), (bspline(2, 3), 2), (bspline(3, 2), 3)):
+        an = StationaryAnalysis(a, m)
+        an.smoothness                              # fills the cache first, as a claim would
+        cached = an.holder
+        bare = holder_exponent(a, m, an.budget.max_word_length, max_products=an.budget.max_products)
+        assert repr(cached) == repr(bare) and cached.exact_form == bare.exact_form
+        assert str(cached.lower) == str(bare.lower) and str(cached.upper) == str(bare.upper)
+
+
+def test_transition_matrices_and_norms_are_computed_once(monkeypatch, ko_mask):
+    # Ko's scheme: the test of (1/3) S_4 (not contractive) and the enclosure both need the
+    # transition matrices and the norms of (1/3) S_4
+    from verify.analysis import holder, stationary
+    seen: list = []
+    real_matrices, real_norm = stationary.transition_matrices, stationary.iterated_norm
+    monkeypatch.setattr(stationary, "transition_matrices",
+                        lambda b, m: seen.append(("T", b)) or real_matrices(b, m))
+    monkeypatch.setattr(stationary, "iterated_norm",
+                        lambda b, m, L: seen.append(("N", b, L)) or real_norm(b, m, L))
+    monkeypatch.setattr(holder, "transition_matrices", lambda *args: 1 / 0)     # never re-derived
+    monkeypatch.setattr(holder, "iterated_norm", lambda *args: 1 / 0)
+    an = StationaryAnalysis(ko_mask, 3)
+    assert an.smoothness.next_test.order == 4 and an.holder.order == 4
+    an.regularity.exact_class, an.regularity.exponent
+    assert ("T", an.normalized_difference(4)) in seen
+    assert len(seen) == len(set(seen))
+
+
+def test_readable_reprs(dd4):
+    an = StationaryAnalysis(dd4, 2)
+    assert repr(an) == "StationaryAnalysis(Laurent([-1/16, 0, 9/16, 1, 9/16, 0, -1/16], lowest=-3), arity=2)"
+    assert repr(an.smoothness) == "Smoothness(C^1 by contractivity; S_3: not-contractive)"
+    assert repr(an.test(1)) == "OrderTest(n=1, contractive at L = 1)"
+    assert repr(an.test(9)) == "OrderTest(n=9, no-difference-scheme)"
+    assert repr(Budget()) == "Budget()" and repr(Budget(max_word_length=3)) == "Budget(max_word_length=3)"
+    assert "0x" not in repr(StationaryAnalysis(dd4, 2, Budget(max_steps=2)).holder)

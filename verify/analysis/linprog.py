@@ -15,7 +15,7 @@ coordinates of y in it), so no phase one is needed; y outside the span of the v_
 infeasible and gives None.
 
 The answer of a solver is a hint, not a proof: callers re-check the returned c
-(see ``verify.analysis.holder._represents``).
+(see ``verify.analysis.polytope._represents``).
 
 >>> from flint import fmpq
 >>> value, c = min_l1_combination([[1, 0], [0, 1], [1, 1]], [fmpq(1, 2), fmpq(1, 2)])
@@ -43,6 +43,19 @@ class IterationLimit(RuntimeError):
 
 def _column(A: flint.fmpq_mat, j: int) -> flint.fmpq_mat:
     return flint.fmpq_mat(A.nrows(), 1, [A[i, j] for i in range(A.nrows())])
+
+
+def _ratio_test(x_B: list, d: list, basis: list[int]) -> tuple[int, flint.fmpq] | None:
+    """(row, ratio) of the leaving variable: the least x_B[i]/d[i] over d[i] > 0, ties to the
+    lowest-numbered basic variable (Bland); None when no d[i] > 0 (the edge is unbounded)."""
+    leave: int | None = None
+    ratio = ZERO
+    for i in range(len(d)):
+        if d[i] > 0:
+            t = x_B[i] / d[i]
+            if leave is None or t < ratio or (t == ratio and basis[i] < basis[leave]):
+                leave, ratio = i, t
+    return None if leave is None else (leave, ratio)
 
 
 def simplex(A: flint.fmpq_mat, b, c, basis, rule: str = "bland",
@@ -90,14 +103,10 @@ def simplex(A: flint.fmpq_mat, b, c, basis, rule: str = "bland",
         else:
             raise ValueError(f"simplex: unknown pivot rule {rule!r}")
         d = (Binv * _column(A, q)).entries() if r else []
-        leave, ratio = None, None
-        for i in range(r):
-            if d[i] > 0:
-                t = x_B[i] / d[i]
-                if ratio is None or t < ratio or (t == ratio and basis[i] < basis[leave]):
-                    leave, ratio = i, t
-        if leave is None:
+        found = _ratio_test(x_B, d, basis)
+        if found is None:
             raise UnboundedProgram(f"simplex: unbounded along column {q}")
+        leave, ratio = found
         iterations += 1
         if max_iterations is not None and iterations > max_iterations:
             raise IterationLimit(f"simplex: more than {max_iterations} pivots")

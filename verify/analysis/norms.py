@@ -11,12 +11,13 @@ denominator.
 
 >>> from verify.core.laurent import Laurent
 >>> b = Laurent.from_coeffs([1, 2, 1], lowest=-1) / 4    # (1/2) S_1 of Chaikin's scheme
->>> iterated_norm(b, 2, 1).value
-1/2
+>>> iterated_norm(b, 2, 1)
+IteratedNorm(m=2, L=1, value=1/2)
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Callable
 
 import flint
 
@@ -43,6 +44,9 @@ class IteratedNorm:
     @property
     def value(self) -> flint.fmpq:
         return flint.fmpq(max(self.column_sums), self.denominator)
+
+    def __repr__(self) -> str:
+        return f"IteratedNorm(m={self.arity}, L={self.steps}, value={self.value})"
 
     def distinct_sums(self) -> list[flint.fmpq]:
         return sorted(flint.fmpq(s, self.denominator) for s in set(self.column_sums))
@@ -102,12 +106,31 @@ class ContractivityResult:
     def is_contractive(self) -> bool:
         return self.contractive_at is not None
 
+    def __repr__(self) -> str:
+        L = self.contractive_at
+        if L is not None:
+            return f"ContractivityResult(m={self.arity}, contractive at L = {L}: ||S^{L}|| = {self.norms[L - 1]})"
+        if not self.norms:
+            return f"ContractivityResult(m={self.arity}, no step tried)"
+        least = min(range(len(self.norms)), key=lambda i: self.norms[i])
+        return (f"ContractivityResult(m={self.arity}, not contractive for L = 1..{len(self.norms)}; "
+                f"least norm {self.norms[least]} at L = {least + 1})")
 
-def contractivity_search(b: Laurent, m: int, max_steps: int = 10) -> ContractivityResult:
-    """Smallest L <= max_steps with ||S_b^L||_inf < 1 (stops at the first one)."""
-    norms = []
+
+def contractivity_search(b: Laurent, m: int, max_steps: int = 10,
+                         norm: Callable[[int], flint.fmpq] | None = None) -> ContractivityResult:
+    """Smallest L <= max_steps with ||S_b^L||_inf < 1 (stops at the first one).
+
+    ``norm`` (L -> ||S_b^L||_inf) lets a caller that caches the norms supply them.
+
+    >>> contractivity_search(Laurent.from_coeffs([-1, 0, 9, 16, 9, 0, -1], -3) / 16, 2)   # S itself
+    ContractivityResult(m=2, not contractive for L = 1..10; least norm 5/4 at L = 1)
+    >>> contractivity_search(Laurent.from_coeffs([-1, 1, 8, 8, 1, -1], -2) / 16, 2)   # (1/2) S_1
+    ContractivityResult(m=2, contractive at L = 1: ||S^1|| = 5/8)
+    """
+    norms: list[flint.fmpq] = []
     for L in range(1, max_steps + 1):
-        n = iterated_norm(b, m, L).value
+        n = norm(L) if norm is not None else iterated_norm(b, m, L).value
         norms.append(n)
         if n < 1:
             break

@@ -37,16 +37,17 @@ import flint
 import sympy
 
 from ..core.precision import decimal_bounds, interval_text
-from .holder import HolderExponent
+from .derivations import describe_test, holder_lines
+from .holder import HolderExponent, rioul_lower_bound
 from .reproduction import LimitReproduction, limit_reproduction
 from .stability import ShiftStability, StableGenerator, shift_stability, stable_generator
 
 if TYPE_CHECKING:
     from .stationary import StationaryAnalysis
 
+# rioul_lower_bound is defined in holder.py; this was its home, so it is re-exported here
 __all__ = ["Regularity", "ClassDecision", "Exponent", "Approximation", "family_stability",
-           "rioul_lower_bound",
-           "DGL", "DYN_LEVIN", "STABLE_NECESSARY", "RIOUL"]
+           "rioul_lower_bound", "DGL", "DYN_LEVIN", "STABLE_NECESSARY", "RIOUL"]
 
 DGL = ("S_a converges iff (1/m) S_1 is contractive (Dyn, Gregory and Levin, Constr. Approx. 7 "
        "(1991); no stability assumption)")
@@ -78,6 +79,15 @@ class ClassDecision:
     lines: tuple[str, ...]
     missing: str | None = None
     hint: str | None = None
+    maximal: bool = False             # the question was "C^k and not C^(k+1)"
+
+    def __repr__(self) -> str:
+        """The question, the answer, the method; the derivation is in ``lines``."""
+        question = f"exactly C^{self.k}" if self.maximal else f"C^{self.k}"
+        answer = {True: "holds", False: "fails", None: "undecided"}[self.holds]
+        extra = "".join(f", {name}: {value}" for name, value in (("missing", self.missing), ("hint", self.hint))
+                        if value)
+        return f"ClassDecision({question} {answer}, {self.method}{extra})"
 
 
 @dataclass(frozen=True)
@@ -98,22 +108,49 @@ class Exponent:
     def width(self) -> float | None:
         return None if self.upper is None else float((self.upper - self.lower).upper())
 
+    def __repr__(self) -> str:
+        if self.exact_form is not None:
+            value = f"alpha = {self.exact_form} exactly"
+        else:
+            value = f"alpha in {interval_text(self.lower, self.upper)}"
+        return f"Exponent({value}{', of the stable generator' if self.generator is not None else ''})"
+
 
 @dataclass(frozen=True)
 class Approximation:
     """Approximation order of the scheme: 1 + the degree its limit reproduces."""
     order: int | None                 # None: convergence not decided (or fails: converges False)
     converges: bool | None
-    limit: LimitReproduction
+    limit: LimitReproduction | None   # None: a(1) != m, no normalised limit function
     step_reproduction: int            # Conti-Hormann's step-by-step degree
     lines: tuple[str, ...]
 
+    def __repr__(self) -> str:
+        converges = {True: "converges", False: "does not converge", None: "convergence undecided"}
+        return (f"Approximation(order={self.order}, {converges[self.converges]}, "
+                f"step reproduction degree {self.step_reproduction})")
+
 
 class Regularity:
-    """The regularity facade of one mask (reached as ``StationaryAnalysis.regularity``)."""
+    """The regularity facade of one mask (reached as ``StationaryAnalysis.regularity``).
+
+    >>> from verify.analysis.stationary import StationaryAnalysis
+    >>> from verify.core.laurent import Laurent
+    >>> cubic = StationaryAnalysis(Laurent.from_coeffs([1, 4, 6, 4, 1], -2) / 8, 2).regularity
+    >>> cubic.maximal(2), cubic.exponent
+    (ClassDecision(exactly C^2 holds, exact), Exponent(alpha = 3 exactly))
+    >>> four = StationaryAnalysis(Laurent.from_coeffs([-1, 0, 9, 16, 9, 0, -1], -3) / 16, 2).regularity
+    >>> four.maximal(1), four.exponent, four.decide(2)
+    (ClassDecision(exactly C^1 holds, exact), Exponent(alpha = 2 exactly), ClassDecision(C^2 fails, exact))
+    >>> four.approximation
+    Approximation(order=4, converges, step reproduction degree 3)
+    """
 
     def __init__(self, analysis: "StationaryAnalysis"):
         self.an = analysis
+
+    def __repr__(self) -> str:
+        return f"Regularity({self.an!r})"
 
     # ------------------------------------------------------------------ shifts
     @cached_property
@@ -176,7 +213,8 @@ class Regularity:
     def core(self) -> "StationaryAnalysis":
         """The analysis whose regularity is phi's and whose shifts are stable: a itself, or the
         stable generator's mask b."""
-        return self.generator_analysis if self.generator is not None else self.an
+        gen = self.generator_analysis
+        return gen if gen is not None else self.an
 
     def decide(self, k: int) -> ClassDecision:
         """C^k for the limit functions of the scheme: S_a converges and phi_a is C^k."""
@@ -245,8 +283,8 @@ class Regularity:
             return low
         high = self.decide(k + 1)
         if high.holds is None:
-            return ClassDecision(k, None, "none", high.lines, high.missing, high.hint)
-        return ClassDecision(k, not high.holds, _weaker(low.method, high.method), high.lines)
+            return ClassDecision(k, None, "none", high.lines, high.missing, high.hint, maximal=True)
+        return ClassDecision(k, not high.holds, _weaker(low.method, high.method), high.lines, maximal=True)
 
     @cached_property
     def certified_class(self) -> int:
@@ -277,19 +315,20 @@ class Regularity:
         if not an.sum_rules:
             raise ValueError("the sub-mask sums are not all 1: the scheme does not converge")
         r = an.holder
-        lines = [RIOUL] + _holder_lines(r, "a")
+        lines = [RIOUL] + holder_lines(r, "a")
         if self.stability.stable:
             lines += list(self.stability.evidence)
             lines.append("the shifts are stable: Rioul's exponent is the Hoelder exponent of phi")
             return Exponent(r.lower, r.upper, r.exact_form, r, None, tuple(lines))
         lines += self.stability_lines()
         gen = self.generator_analysis
+        assert gen is not None               # unstable shifts always have a stable generator
         if not (gen.sum_rules and gen.factors):
             lines.append("the generator b has no smoothing factor: its exponent is not given by "
                          "Rioul's formula")
             return Exponent(r.lower, None, None, r, None, tuple(lines))
         g = gen.holder
-        lines += _holder_lines(g, "b")
+        lines += holder_lines(g, "b")
         lines.append("the exponent of phi_a is psi_b's: " + GENERATOR + "; Rioul's exponent of a "
                      "itself is a lower bound only")
         lower = g.lower if g.lower.lower() >= r.lower.lower() else flint.arb(r.lower.lower())
@@ -332,63 +371,6 @@ class Regularity:
 def _weaker(a: str, b: str) -> str:
     order = ["exact", "certified-interval", "none"]
     return max(a, b, key=order.index)
-
-
-def _holder_lines(h: HolderExponent, name: str) -> list[str]:
-    enc = h.jsr
-    word = "".join(str(e) for e in enc.word)
-    out = [f"{name}: n = {h.order} smoothing factors; rho >= rho(T_{word})^(1/{len(enc.word)}) = "
-           f"{enc.lower}" + (f" = {enc.lower_form}" if enc.lower_form is not None else "")]
-    if enc.exact is not None:
-        out.append(f"{name}: an invariant polytope (exact rational simplex) proves rho = {enc.exact} "
-                   f"exactly; Rioul's alpha = {h.exact_form} = {h.lower}")
-    else:
-        how = ("an invariant polytope (exact rational simplex)" if enc.complete and enc.products_examined == 0
-               else f"branch and bound over {enc.products_examined} products"
-               + ("" if enc.complete else " (stopped by the budget)"))
-        out.append(f"{name}: rho <= {decimal_bounds(enc.upper)[1]} by {how}; Rioul's alpha in "
-                   f"{interval_text(h.lower, h.upper)} (width {h.width:.3g})"
-                   + (f"; upper end = {h.upper_form}" if h.upper_form is not None else ""))
-    return out
-
-
-def describe_test(t, m) -> list[str]:
-    """Readable derivation of one contractivity test of (1/m) S_n."""
-    n = t.order
-    if not t.exists:
-        return [f"a_{n} does not exist (too few smoothing factors): the test of (1/{m}) S_{n} "
-                "does not apply"]
-    lines = []
-    c = t.contractivity
-    norms = ", ".join(f"L={L}: {v}" for L, v in enumerate(c.norms, start=1))
-    if c.is_contractive:
-        lines.append(f"||((1/{m}) S_{n})^L||_inf: {norms}; < 1 at L = {c.contractive_at}, "
-                     f"so (1/{m}) S_{n} is contractive (exact)")
-    else:
-        lines.append(f"||((1/{m}) S_{n})^L||_inf >= 1 for L = 1..{c.max_steps}: {norms}")
-    if t.lower_bound is not None:
-        lb = t.lower_bound
-        word = "".join(str(e) for e in lb.word)
-        lines.append(f"joint spectral radius of the transition matrices of (1/{m}) S_{n} >= "
-                     f"rho(T_{word})^(1/{len(lb.word)}) = {lb.ball}"
-                     + (" (rho = 1 exactly: unimodular eigenvalue from a cyclotomic factor)"
-                        if lb.radius.exactly_one else "")
-                     + f"; {lb.words_tried} product(s) of length <= {lb.max_length} tried")
-        if lb.at_least_one:
-            lines.append(f"hence ||((1/{m}) S_{n})^L||_inf >= 1 for every L: no L exists (certified)")
-    return lines
-
-
-def rioul_lower_bound(a, m: int) -> HolderExponent | None:
-    """Rioul's exponent of a mask with the small sample budget (verify.analysis.optimality), or
-    None without sum rules or smoothing factors: a certified lower bound of the Hoelder exponent
-    of phi for every mask (profiles and witnesses; no stability is decided)."""
-    from .holder import holder_exponent
-    from .optimality import SAMPLE_BUDGET
-    from .symbol import factor_chain, submask_sums
-    if any(s != 1 for s in submask_sums(a, m)) or not factor_chain(a, m).factors:
-        return None
-    return holder_exponent(a, m, **SAMPLE_BUDGET)
 
 
 def family_stability(family, m: int, domain, name: str = "t") -> tuple[bool, list[str]]:

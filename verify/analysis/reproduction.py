@@ -15,6 +15,10 @@ is not reproduced.
 >>> dd4 = Laurent.from_coeffs([-1, 0, 9, 16, 9, 0, -1], lowest=-3) / 16
 >>> generation_degree(dd4, 2), reproduction_degree(dd4, 2)
 (3, 3)
+>>> reproduction_report(dd4, 2)
+ReproductionReport(tau=0, generation=3, reproduction=3)
+>>> limit_reproduction(dd4, 2)
+LimitReproduction(generation=3, reproduction=3, strang_fix_order=4)
 """
 from __future__ import annotations
 
@@ -25,6 +29,7 @@ import flint
 from ..core.laurent import Laurent
 from .support import tau as tau_of
 from .symbol import check_arity
+from .unitcircle import cyclotomic_factors
 
 __all__ = ["generation_degree", "reproduction_degree", "ReproductionReport", "reproduction_report",
            "LimitReproduction", "limit_reproduction", "at_one_degree", "cyclotomic_multiplicities"]
@@ -76,6 +81,10 @@ class ReproductionReport:
     def approximation_order(self) -> int:
         return self.reproduction + 1
 
+    def __repr__(self) -> str:
+        return (f"ReproductionReport(tau={self.tau}, generation={self.generation}, "
+                f"reproduction={self.reproduction})")
+
 
 def reproduction_report(a: Laurent, m: int) -> ReproductionReport:
     gen = generation_degree(a, m)
@@ -106,7 +115,8 @@ def reproduction_report(a: Laurent, m: int) -> ReproductionReport:
 
 
 def _prime_exponents(n: int) -> dict[int, int]:
-    out, p = {}, 2
+    out: dict[int, int] = {}
+    p = 2
     while p * p <= n:
         while n % p == 0:
             out[p] = out.get(p, 0) + 1
@@ -120,7 +130,6 @@ def _prime_exponents(n: int) -> dict[int, int]:
 def cyclotomic_multiplicities(a: Laurent, m: int) -> dict[int, int]:
     """{d: multiplicity of Phi_d in a} for every d > 1 whose primes all divide m (the orders
     of the points e^{2 pi i k/m^j}); only the d with a positive multiplicity are listed."""
-    from .stability import cyclotomic_factors
     primes = set(_prime_exponents(m))
     return {d: e for d, e in cyclotomic_factors(a).items()
             if d > 1 and set(_prime_exponents(d)) <= primes}
@@ -132,7 +141,7 @@ class LimitReproduction:
     at_one_degree: int            # the Conti-Hormann conditions at z = 1 hold for j <= this
     strang_fix_order: int         # min_{k != 0} order of the zero of phi^ at 2 pi k
     worst_k: int                  # a k attaining it (its m-smooth part)
-    multiplicities: dict          # {d: multiplicity of Phi_d in a}
+    multiplicities: dict[int, int]    # {d: multiplicity of Phi_d in a}
 
     @property
     def generation(self) -> int:
@@ -143,6 +152,10 @@ class LimitReproduction:
     def reproduction(self) -> int:
         """Largest d with sum_j p(j) phi(x - j) = p(x - c) for every p in Pi_d."""
         return min(self.at_one_degree, self.generation)
+
+    def __repr__(self) -> str:
+        return (f"LimitReproduction(generation={self.generation}, reproduction={self.reproduction}, "
+                f"strang_fix_order={self.strang_fix_order})")
 
 
 def at_one_degree(a: Laurent, m: int) -> int:
@@ -177,7 +190,8 @@ def limit_reproduction(a: Laurent, m: int) -> LimitReproduction:
     vp = _prime_exponents(m)
     primes = sorted(vp)
     F = max((max(_prime_exponents(d).values()) for d in mult), default=0)
-    best, worst = None, 1
+    best: int | None = None
+    worst = 1
     import itertools
     ranges = [range(0, F * vp[p] + 1) for p in primes]
     for exps in itertools.product(*ranges):
@@ -194,4 +208,5 @@ def limit_reproduction(a: Laurent, m: int) -> LimitReproduction:
             worst = 1
             for p, e in zip(primes, exps):
                 worst *= p ** e
+    assert best is not None        # exps = (0, ..., 0) is never skipped
     return LimitReproduction(at_one_degree(a, m), best, worst, mult)

@@ -89,9 +89,8 @@ are stable; only the factors that break stability are removed.
 >>> s = shift_stability(a, 2)
 >>> s.stable, [c.order for c in s.cycles], s.cycles[0].cyclotomic_indices
 (False, [3], (6,))
->>> gen = stable_generator(a, 2)
->>> gen.b, gen.c
-(Laurent([1/4, 3/4, 3/4, 1/4], lowest=0), Laurent([1, 1, 1], lowest=0))
+>>> stable_generator(a, 2)
+StableGenerator(b=Laurent([1/4, 3/4, 3/4, 1/4], lowest=0), c=Laurent([1, 1, 1], lowest=0), 1 factor(s) removed)
 """
 from __future__ import annotations
 
@@ -102,10 +101,10 @@ import flint
 
 from ..core.laurent import Laurent, cyclotomic_poly
 from .symbol import check_arity
+from .unitcircle import cyclotomic_factors, poly_text, primitive_part, unit_circle_root_count
 
 __all__ = ["SymmetricZero", "Cycle", "ShiftStability", "StableGenerator", "shift_stability",
-           "stable_generator", "polyphase", "polyphase_gcd", "unit_circle_root_count",
-           "cyclotomic_factors"]
+           "stable_generator", "polyphase", "polyphase_gcd"]
 
 _CRITERION = ("criterion: the shifts of phi are stable iff phi^(xi + 2 pi k), k in Z, have no "
               "common zero xi in R (Jia-Micchelli 1991), linearly independent iff none in C "
@@ -156,6 +155,15 @@ class ShiftStability:
     evidence: tuple[str, ...]
     method: str = "exact"
 
+    def __repr__(self) -> str:
+        """The decision and what breaks it (the evidence lines are in ``evidence``)."""
+        parts = ["stable" if self.stable else "not stable",
+                 "linearly independent" if self.linearly_independent else "not linearly independent"]
+        parts += [f"symmetric zero {z.text}" + (" on |z| = 1" if z.on_unit_circle else "")
+                  for z in self.symmetric_zeros]
+        parts += [f"cycle n = {c.order}" for c in self.cycles]
+        return f"ShiftStability({', '.join(parts)})"
+
 
 @dataclass(frozen=True)
 class StableGenerator:
@@ -163,6 +171,9 @@ class StableGenerator:
     c: Laurent          # a(z) = b(z) c(z^m) / c(z), phi_a = (c * psi_b) / c(1)
     removed: tuple[str, ...]
     evidence: tuple[str, ...]
+
+    def __repr__(self) -> str:
+        return f"StableGenerator(b={self.b!r}, c={self.c!r}, {len(self.removed)} factor(s) removed)"
 
 
 # ----------------------------------------------------------------------------------- helpers
@@ -176,47 +187,6 @@ def _check_mask(a: Laurent, m: int) -> None:
     if value != m:
         raise ValueError(f"mask symbol must satisfy a(1) = m = {m} for the normalised "
                          f"refinable distribution (phi^(0) = 1) to exist; got a(1) = {value}")
-
-
-def _primitive(q) -> flint.fmpz_poly:
-    """The primitive integer polynomial with positive leading coefficient proportional to q."""
-    q = flint.fmpq_poly(q)
-    z = q.numer()
-    coeffs = [int(c) for c in z.coeffs()]
-    content = 0
-    for c in coeffs:
-        content = gcd(content, c)
-    if coeffs[-1] < 0:
-        content = -content
-    return flint.fmpz_poly([c // content for c in coeffs])
-
-
-def _poly_text(coeffs, var: str = "x") -> str:
-    parts = []
-    for i in range(len(coeffs) - 1, -1, -1):
-        c = flint.fmpq(coeffs[i])
-        if c == 0:
-            continue
-        sign = "-" if c < 0 else "+"
-        mag = -c if c < 0 else c
-        mono = "" if i == 0 else (var if i == 1 else f"{var}^{i}")
-        body = str(mag) if (mono == "" or mag != 1) else ""
-        term = f"{body}*{mono}" if body and mono else (body or mono)
-        parts.append((sign, term))
-    if not parts:
-        return "0"
-    first_sign, first = parts[0]
-    text = ("-" if first_sign == "-" else "") + first
-    for sign, term in parts[1:]:
-        text += f" {sign} {term}"
-    return text
-
-
-def _eval(p, x) -> flint.fmpq:
-    total = flint.fmpq(0)
-    for c in reversed(list(p.coeffs())):
-        total = total * x + c
-    return total
 
 
 def polyphase(a: Laurent, m: int) -> list[Laurent]:
@@ -248,93 +218,7 @@ def polyphase_gcd(a: Laurent, m: int) -> flint.fmpz_poly:
             g = part.poly if g.is_zero() else g.gcd(part.poly)
     if g.is_zero():
         return flint.fmpz_poly([1])
-    return _primitive(g)
-
-
-def _sturm_sign_changes(seq, x) -> int:
-    signs = []
-    for s in seq:
-        v = _eval(s, x)
-        if v != 0:
-            signs.append(v > 0)
-    return sum(1 for u, v in zip(signs, signs[1:]) if u != v)
-
-
-def _real_roots_between(h: flint.fmpq_poly, lo, hi) -> int:
-    """Number of distinct real roots of h in (lo, hi] (Sturm); needs h(lo) != 0."""
-    if h.degree() <= 0:
-        return 0
-    seq = [h, h.derivative()]
-    while seq[-1].degree() > 0:
-        r = seq[-2] % seq[-1]
-        if r.is_zero():
-            break
-        seq.append(-r)
-    return _sturm_sign_changes(seq, flint.fmpq(lo)) - _sturm_sign_changes(seq, flint.fmpq(hi))
-
-
-def _trace_polynomial(coeffs) -> flint.fmpq_poly:
-    """h with f(z) = z^d h(z + 1/z) for a self-reciprocal f of degree 2d."""
-    d = (len(coeffs) - 1) // 2
-    x = flint.fmpq_poly([0, 1])
-    prev, cur = flint.fmpq_poly([2]), x           # D_0 = 2, D_1 = x, D_k = z^k + z^-k
-    h = flint.fmpq_poly([coeffs[d]])
-    for k in range(1, d + 1):
-        h += coeffs[d + k] * cur
-        prev, cur = cur, x * cur - prev
-    return h
-
-
-def unit_circle_root_count(p: flint.fmpz_poly) -> tuple[int, str]:
-    """(number of roots on |z| = 1, reason) for an irreducible p in Z[x], exactly.
-
-    >>> unit_circle_root_count(flint.fmpz_poly([5, -6, 5]))[0]   # roots (3 +- 4i)/5
-    2
-    >>> unit_circle_root_count(flint.fmpz_poly([-2, 1]))[0]
-    0
-    """
-    coeffs = [int(c) for c in p.coeffs()]
-    deg = len(coeffs) - 1
-    if deg < 1:
-        return 0, "constant"
-    if deg == 1:
-        root = flint.fmpq(-coeffs[0], coeffs[1])
-        if root in (1, -1):
-            return 1, f"root z = {root}"
-        return 0, f"root z = {root}, |z| != 1"
-    rev = coeffs[::-1]
-    if rev != coeffs and rev != [-c for c in coeffs]:
-        # a root z on |z| = 1 gives the root conj(z) = 1/z, so p and its reversal share a
-        # root, hence (both irreducible) are proportional, i.e. p = +-reversal
-        return 0, "not self-reciprocal: no root on |z| = 1"
-    if rev != coeffs or deg % 2:
-        # anti-reciprocal forces p(1) = 0, self-reciprocal of odd degree forces p(-1) = 0
-        raise ArithmeticError(f"{_poly_text(coeffs)} is not irreducible of degree >= 2")
-    h = _trace_polynomial([flint.fmpq(c) for c in coeffs])
-    if _eval(h, 2) == 0 or _eval(h, -2) == 0:
-        raise ArithmeticError(f"{_poly_text(coeffs)} has a root z = +-1: not irreducible")
-    count = _real_roots_between(h, -2, 2)
-    return 2 * count, (f"self-reciprocal, p(z) = z^{deg // 2} h(z + 1/z) with h(x) = "
-                       f"{_poly_text(list(h.coeffs()))}; {count} real root(s) of h in (-2, 2) "
-                       f"(exact Sturm count)" + _angles(h, count))
-
-
-def _angles(h: flint.fmpq_poly, count: int) -> str:
-    """Certified enclosures of the arguments theta of the roots exp(+-i theta) (display)."""
-    if count == 0:
-        return ""
-    old = flint.ctx.prec
-    flint.ctx.prec = 64
-    try:
-        shown = []
-        for root, _mult in _primitive(h).complex_roots():
-            if root.imag.contains(0) and abs(root.real).upper() < 2:
-                shown.append(str((root.real / 2).acos()))
-        if len(shown) != count:
-            return ""
-        return "; roots exp(+-i theta), theta in " + ", ".join(shown)
-    finally:
-        flint.ctx.prec = old
+    return primitive_part(g)
 
 
 def _divisors_above_one(m: int) -> list[int]:
@@ -349,19 +233,6 @@ def _multiplicative_order(m: int, n: int) -> int:
     return k
 
 
-def cyclotomic_factors(a: Laurent) -> dict[int, int]:
-    """{n: multiplicity of Phi_n in a}."""
-    if a.poly.degree() < 1:
-        return {}
-    _content, factors = _primitive(a.poly).factor()
-    found: dict[int, int] = {}
-    for f, e in factors:
-        n = f.is_cyclotomic()
-        if n:
-            found[int(n)] = found.get(int(n), 0) + int(e)
-    return found
-
-
 def _symmetric_zeros(a: Laurent, m: int) -> tuple[flint.fmpz_poly, list[SymmetricZero], list[str]]:
     g = polyphase_gcd(a, m)
     zeros: list[SymmetricZero] = []
@@ -371,7 +242,7 @@ def _symmetric_zeros(a: Laurent, m: int) -> tuple[flint.fmpz_poly, list[Symmetri
         for f, e in sorted(factors, key=lambda fe: (fe[0].degree(), str(fe[0]))):
             coeffs = tuple(int(c) for c in f.coeffs())
             count, why = unit_circle_root_count(f)
-            text = _poly_text(coeffs)
+            text = poly_text(coeffs)
             zeros.append(SymmetricZero(text, coeffs, int(e), count > 0, count,
                                        int(f.is_cyclotomic())))
             mult = f" (multiplicity {e})" if e > 1 else ""
@@ -427,6 +298,8 @@ def shift_stability(a: Laurent, m: int) -> ShiftStability:
     >>> r = shift_stability(Laurent.from_coeffs([1, 1, 1, 1]) / 2, 2)   # (1+z)(1+z^2)/2
     >>> r.stable, r.symmetric_zeros[0].text, r.symmetric_zeros[0].unit_circle_roots
     (False, 'x + 1', 1)
+    >>> r
+    ShiftStability(not stable, not linearly independent, symmetric zero x + 1 on |z| = 1)
     """
     _check_mask(a, m)
     g, zeros, zero_notes = _symmetric_zeros(a, m)
@@ -437,7 +310,7 @@ def shift_stability(a: Laurent, m: int) -> ShiftStability:
     components = "a_0, a_1" if m == 2 else f"a_0, ..., a_{m - 1}"
     evidence = [_CRITERION,
                 f"polyphase components a_r(x) = sum_j a_(r + {m} j) x^j, "
-                f"g = gcd({components}) = {_poly_text([int(c) for c in g.coeffs()])}"]
+                f"g = gcd({components}) = {poly_text([int(c) for c in g.coeffs()])}"]
     if not zeros:
         evidence.append("no symmetric zero in C \\ {0}: g is constant")
     evidence += zero_notes + cycle_notes
@@ -459,7 +332,7 @@ def shift_stability(a: Laurent, m: int) -> ShiftStability:
 def _exact_quotient(a: Laurent, divisor: flint.fmpq_poly) -> Laurent:
     q, r = a.divmod_poly(divisor)
     if not r.is_zero():
-        raise ArithmeticError(f"internal error: {_poly_text(list(divisor.coeffs()), 'z')} "
+        raise ArithmeticError(f"internal error: {poly_text(list(divisor.coeffs()), 'z')} "
                               f"does not divide {a}")
     return q
 
@@ -485,7 +358,7 @@ def stable_generator(a: Laurent, m: int) -> StableGenerator:
             p = bad[0].factor
             b = _exact_quotient(b, Laurent(p).substitute_power(m).poly) * Laurent(p)
             c = c * Laurent(p)
-            removed.append(f"symmetric zero: p(z) = {_poly_text(bad[0].coefficients, 'z')} "
+            removed.append(f"symmetric zero: p(z) = {poly_text(bad[0].coefficients, 'z')} "
                            f"({bad[0].unit_circle_roots} root(s) on |z| = 1); "
                            f"b <- b(z) p(z) / p(z^{m})")
         else:
@@ -508,7 +381,7 @@ def stable_generator(a: Laurent, m: int) -> StableGenerator:
     else:
         evidence += [f"removed {r}" for r in removed]
         evidence.append(f"exact identity a(z) c(z) = b(z) c(z^{m}) with "
-                        f"c(z) = {_poly_text(c.coeffs(), 'z')}, c(1) = {c1}; "
+                        f"c(z) = {poly_text(c.coeffs(), 'z')}, c(1) = {c1}; "
                         f"b(1) = {b.value_at_one()}")
         evidence.append("phi_a^(xi) = c(exp(-i xi))/c(1) psi_b^(xi) (the infinite product "
                         "telescopes), i.e. phi_a = (1/c(1)) sum_k c_k psi_b(. - k)")

@@ -9,8 +9,9 @@ derived twice.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import flint
 
@@ -29,6 +30,9 @@ from .support import (
 )
 from .symbol import factor_chain, interpolating_residue, submask_sums, symbol_values
 
+if TYPE_CHECKING:
+    from .holder import HolderExponent
+
 
 @dataclass(frozen=True)
 class Budget:
@@ -38,6 +42,16 @@ class Budget:
     max_classes: int = 2 ** 22   # m^L residue classes of an L-step norm
     max_class: int = 16          # highest C^k the smoothness search certifies
     max_products: int = 20000    # branch and bound for JSR upper bounds
+
+    def __repr__(self) -> str:
+        """Only the settings that differ from the defaults.
+
+        >>> Budget(), Budget(max_steps=12, max_class=4)
+        (Budget(), Budget(max_steps=12, max_class=4))
+        """
+        changed = [f"{f.name}={getattr(self, f.name)!r}" for f in fields(self)
+                   if getattr(self, f.name) != f.default]
+        return f"Budget({', '.join(changed)})"
 
 
 @dataclass(frozen=True)
@@ -58,6 +72,11 @@ class OrderTest:
         if self.lower_bound is not None and self.lower_bound.at_least_one:
             return "not-contractive"
         return "undecided"
+
+    def __repr__(self) -> str:
+        c = self.contractivity
+        at = f" at L = {c.contractive_at}" if c is not None and c.is_contractive else ""
+        return f"OrderTest(n={self.order}, {self.status}{at})"
 
 
 @dataclass(frozen=True)
@@ -82,6 +101,14 @@ class Smoothness:
         t = self.next_test
         return t is not None and t.status in ("not-contractive", "no-difference-scheme")
 
+    def __repr__(self) -> str:
+        if not self.sum_rules:
+            return "Smoothness(sub-mask sums not all 1: no limit)"
+        t = self.next_test
+        stop = f"; S_{t.order}: {t.status}" if t is not None else ""
+        cap = "; capped by the budget" if self.capped else ""
+        return f"Smoothness(C^{self.certified_class} by contractivity{stop}{cap})"
+
 
 class StationaryAnalysis:
     def __init__(self, a: Laurent, arity: int, budget: Budget | None = None):
@@ -91,6 +118,14 @@ class StationaryAnalysis:
         self.m = arity
         self.budget = budget or Budget()
         self._tests: dict[int, OrderTest] = {}
+        # shared by the contractivity tests and the Hoelder enclosure, so each is computed once
+        self._differences: dict[int, Laurent] = {}
+        self._matrices: dict[int, list[flint.fmpq_mat]] = {}
+        self._norm_values: dict[tuple[int, int], flint.fmpq] = {}
+
+    def __repr__(self) -> str:
+        budget = "" if self.budget == Budget() else f", {self.budget!r}"
+        return f"StationaryAnalysis({self.a!r}, arity={self.m}{budget})"
 
     # symbol ---------------------------------------------------------------------
     @cached_property
@@ -122,7 +157,15 @@ class StationaryAnalysis:
 
     def normalized_difference(self, n: int) -> Laurent:
         """Symbol of (1/m) S_n (n = 0: the scheme itself)."""
-        return self.a if n == 0 else self.difference(n) / self.m
+        if n not in self._differences:
+            self._differences[n] = self.a if n == 0 else self.difference(n) / self.m
+        return self._differences[n]
+
+    def transition_matrices(self, n: int) -> list[flint.fmpq_mat]:
+        """[T_0, ..., T_{m-1}] of (1/m) S_n (see :mod:`verify.analysis.jsr`)."""
+        if n not in self._matrices:
+            self._matrices[n] = transition_matrices(self.normalized_difference(n), self.m)
+        return self._matrices[n]
 
     @cached_property
     def interpolating(self):
@@ -130,7 +173,16 @@ class StationaryAnalysis:
 
     # norms and contractivity ------------------------------------------------------
     def norm(self, n: int, steps: int = 1) -> IteratedNorm:
-        return iterated_norm(self.normalized_difference(n), self.m, steps)
+        """||((1/m) S_n)^L||_inf with its residue sums (L = steps); only the value is kept."""
+        result = iterated_norm(self.normalized_difference(n), self.m, steps)
+        self._norm_values[(n, steps)] = result.value
+        return result
+
+    def norm_value(self, n: int, steps: int) -> flint.fmpq:
+        """||((1/m) S_n)^L||_inf, cached (the residue sums of large L are not kept)."""
+        if (n, steps) not in self._norm_values:
+            self.norm(n, steps)
+        return self._norm_values[(n, steps)]
 
     def test(self, n: int) -> OrderTest:
         if n not in self._tests:
@@ -141,11 +193,10 @@ class StationaryAnalysis:
                 steps = self.budget.max_steps
                 while steps > 1 and self.m ** steps > self.budget.max_classes:
                     steps -= 1
-                search = contractivity_search(b, self.m, steps)
+                search = contractivity_search(b, self.m, steps, lambda L: self.norm_value(n, L))
                 bound = None
                 if not search.is_contractive:
-                    bound = jsr_lower_bound(transition_matrices(b, self.m),
-                                            self.budget.max_word_length)
+                    bound = jsr_lower_bound(self.transition_matrices(n), self.budget.max_word_length)
                 self._tests[n] = OrderTest(n, True, search, bound)
         return self._tests[n]
 
@@ -195,13 +246,15 @@ class StationaryAnalysis:
 
     # Hoelder regularity -----------------------------------------------------------
     @cached_property
-    def holder(self):
-        """Certified enclosure of alpha = (n-1) - log_m rho((1/m) S_n), n = smoothing factors."""
-        from .holder import holder_exponent
+    def holder(self) -> HolderExponent:
+        """Certified enclosure of alpha = (n-1) - log_m rho((1/m) S_n), n = smoothing factors,
+        from the cached difference symbol, transition matrices and norms."""
+        from .holder import rioul_exponent
         if not self.sum_rules:
             raise ValueError("the sub-mask sums are not all 1: the scheme does not converge")
-        return holder_exponent(self.a, self.m, self.budget.max_word_length,
-                               max_products=self.budget.max_products)
+        n = self.factors            # >= 1: sub-mask sums 1 mean one smoothing factor
+        return rioul_exponent(self.m, n, self.transition_matrices(n), lambda L: self.norm_value(n, L),
+                              self.budget.max_word_length, max_products=self.budget.max_products)
 
     # reproduction ----------------------------------------------------------------
     @cached_property
@@ -219,3 +272,13 @@ class StationaryAnalysis:
         """The one place that decides C^k, the Hoelder exponent and the approximation order."""
         from .regularity import Regularity
         return Regularity(self)
+
+    # derived masks that mask claims compare with --------------------------------------
+    def difference_submask_sums(self, n: int) -> list[flint.fmpq]:
+        """sum_j (a_n)_(r + m j) for r = 0 .. m-1 (n = 0: the mask's own sub-mask sums)."""
+        return self.submask_sums if n == 0 else submask_sums(self.difference(n), self.m)
+
+    def iterated_difference(self, n: int, steps: int) -> Laurent:
+        """a_n^[L](z) = prod_(j < L) a_n(z^(m^j)) with L = steps (n = 0: a^[L]), not divided by m^L."""
+        from .norms import iterated_symbol
+        return iterated_symbol(self.a if n == 0 else self.difference(n), self.m, steps)
