@@ -120,3 +120,31 @@ def test_an_endpoint_that_cannot_be_told_from_a_root_is_undecided():
     chart = SignChart(ha, ha.ratfun(sympy.tan(h / 2) ** 2 - 2))
     with pytest.raises(Undecided):
         chart.locate(upper)
+
+
+# ---------------------------------------------------------------- RatFun: canonical at construction
+from verify.analysis.ratfun import RatFun  # noqa: E402
+
+
+def test_ratfun_is_canonical_at_construction():
+    assert RatFun(2, 4) == RatFun(1, 2) == RatFun.const(flint.fmpq(1, 2))
+    t = flint.fmpq_poly([0, 1])
+    f = RatFun(t * t - 1, 2 * t - 2)                   # (t - 1)(t + 1) / (2 (t - 1)) = (t + 1)/2
+    assert f == RatFun(flint.fmpq_poly([1, 1]), 2)
+    assert f.den == 1 and f.num == flint.fmpq_poly([flint.fmpq(1, 2), flint.fmpq(1, 2)])
+    assert hash(f) == hash(RatFun([1, 1], [2])) and len({f, RatFun([2, 2], [4])}) == 1
+    assert repr(RatFun(3, 6)) == repr(RatFun(1, 2)) == "RatFun(1/2, 1)"
+    assert RatFun(0, t) == RatFun(0) and RatFun(0, t).den == 1
+
+
+def test_ratfun_arithmetic_stays_canonical_and_refuses_zero_denominators():
+    t = flint.fmpq_poly([0, 1])
+    f = RatFun(1, t)
+    assert (f * RatFun(t)) == RatFun(1) and (f - f).is_zero and (f + f) == RatFun(2, t)
+    assert f.inverse() == RatFun(t) and f.power(-2) == RatFun(t * t)
+    with pytest.raises(ZeroDivisionError):
+        RatFun(1, 0)
+    with pytest.raises(ZeroDivisionError):
+        RatFun(0).inverse()
+    with pytest.raises(AttributeError):
+        f.num = t

@@ -5,7 +5,7 @@ import mpmath
 import pytest
 import sympy
 
-from verify.analysis.nonstationary import H, LevelScheme
+from verify.analysis.nonstationary import H, LevelAnalysis
 from verify.core.loader import load_paper
 from verify.core.scheme import bspline_piece, trig_bspline_value
 
@@ -15,7 +15,7 @@ ROOT = Path(__file__).resolve().parents[2]
 @pytest.fixture(scope="module")
 def sy():
     scheme = load_paper(ROOT / "schemes" / "siddiqi-younis.toml").schemes["sy"]
-    return LevelScheme(scheme), scheme.parameters["alpha"].domain
+    return LevelAnalysis(scheme), scheme.parameters["alpha"].domain
 
 
 def recurrence(r, x, mesh):
@@ -88,17 +88,16 @@ def test_difference_order_is_two(sy):
 
 
 def test_matrix_kind_handles_complex_eigenvalues():
-    from verify.claims.kinds.nonstationary import MatrixKind
+    from verify.claims.kinds.matrix import MatrixKind, MatrixStated
     rotation = sympy.Matrix([[0, -1], [1, 0]])          # eigenvalues +-i, spectral radius 1
     def check(rho):
-        return MatrixKind().check(None, {"matrices": [rotation], "spectral_radius": rho,
-                                         "norm": None}).verdict.value
+        return MatrixKind().check(None, MatrixStated((rotation,), rho, None)).verdict.value
     assert check(sympy.Integer(2)) == "refuted"
     assert check(sympy.Integer(1)) != "refuted"       # |+-i| = 1, not a real eigenvalue
 
 
 # ---------------------------------------------------------------- the exact set of h = alpha/m^k
-from verify.analysis.nonstationary import HSet  # noqa: E402
+from verify.analysis.hset import HSet  # noqa: E402
 from verify.core.scheme import Domain  # noqa: E402
 
 PI = sympy.pi
@@ -155,7 +154,7 @@ def level_schemes(tmp_path_factory):
     path = tmp_path_factory.mktemp("levels") / "levels.toml"
     path.write_text(LEVEL_SCHEMES)
     paper = load_paper(path)
-    return {key: LevelScheme(s) for key, s in paper.schemes.items()}
+    return {key: LevelAnalysis(s) for key, s in paper.schemes.items()}
 
 
 def interval(text_lo, text_hi, lo_closed=False, hi_closed=False):
@@ -371,7 +370,7 @@ def test_difference_masks_of_the_four_point_like_scheme(level_schemes):
 
 
 # ---------------------------------------------------------------- second review: exact output
-from verify.analysis.nonstationary import domain_text, exact_text  # noqa: E402
+from verify.analysis.exacttext import domain_text, exact_text  # noqa: E402
 
 REVIEW_SCHEMES = """
 [paper]
@@ -403,7 +402,7 @@ weights = ["-w", "1/2 + w", "1/2 + w", "-w", "sin(2*alpha/2^k) - 2*sin(alpha/2^k
 def review(tmp_path_factory):
     path = tmp_path_factory.mktemp("review") / "review.toml"
     path.write_text(REVIEW_SCHEMES)
-    return LevelScheme(load_paper(path).schemes["f"])
+    return LevelAnalysis(load_paper(path).schemes["f"])
 
 
 def test_exact_text_puts_the_rational_last_and_writes_powers_of_ten():
@@ -456,3 +455,36 @@ def test_a_root_that_is_not_a_pi_multiple_is_given_in_closed_form(review):
     assert d.status == "fails" and d.witness == (str(x), 0)
     assert d.approx.startswith("1.230959417")
     assert "lhs - rhs = 0 exactly" in d.counterexample
+
+
+# ---------------------------------------------------------------- the facade: cached decisions, evidence
+def test_level_analysis_caches_its_decisions(level_schemes):
+    la = level_schemes["e3"]
+    dom = interval("0", "pi")
+    assert la.masks_defined(dom) is la.masks_defined(dom)
+    assert la.support(dom) is la.support(dom) and la.limit_mask(dom) is la.limit_mask(dom)
+    assert la.smoothing_factor(dom) is la.smoothing_factor(dom)
+    assert repr(la) == "LevelAnalysis('e3', m=3, 5 weights in h = alpha/3^k)"
+    assert la.contains_zero(interval("0", "pi", lo_closed=True)) and not la.contains_zero(dom)
+    assert la.has_positive(dom) and not la.has_positive(point("0"))
+
+
+def test_smoothness_argument_names_the_failing_hypothesis(level_schemes):
+    # e3: the sub-mask sums differ (3(2c - 1)/(2c + 1) != 3/(1 + 2c)), so sigma does not divide
+    # a^k: C^1 fails at (i); C^0 is certified (the limit is the ternary linear B-spline)
+    from verify.analysis.stationary import Budget
+    la, dom, budget = level_schemes["e3"], interval("0", "pi"), Budget()
+    c1 = la.smoothness(dom, 1, budget)
+    assert not c1.certified and c1.failed[0].startswith("(i) sigma(z)^1 does not divide")
+    assert c1.derived["factor_every_level"] is False
+    c0 = la.smoothness(dom, 0, budget)
+    assert c0.certified and not c0.stationary and c0.order == 2
+    assert list(c0.derived) == ["limit_class", "difference_order", "factor_every_level", "limit_own_class"]
+
+
+def test_regularity_estimate_approaches_the_limit_exponent(level_schemes):
+    # the ternary linear B-spline has Hoelder exponent 1: the level estimates tend to it
+    estimates = level_schemes["e3"].regularity_estimate(PI / 6, 7)
+    assert len(estimates) == 6 and abs(estimates[-1] - 1.0) < 0.02
+    balls = level_schemes["e3"].level_mask(PI / 6, 0)
+    assert set(balls) == set(level_schemes["e3"].mask_h) and all(b.rad() < 1e-40 for b in balls.values())

@@ -9,77 +9,56 @@ from verify.claims.engine import audit
 from verify.core.errors import InputError
 from verify.core.loader import load_paper
 
-HEADER = """
-[paper]
-id = "t"
-title = "test"
-source = "none.txt"
+
+def level_scheme(key, domain, weights, rules, arity=2):
+    """One level-dependent scheme table (level k, one parameter alpha with the domain): weights
+    are TOML lines 'name = "expression"', rules [(residue, offsets, weights)]."""
+    out = f"""
+[schemes.{key}]
+arity = {arity}
+level = "k"
+[schemes.{key}.parameters.alpha]
+domain = "{domain}"
+[schemes.{key}.weights]
+{weights}
+"""
+    for residue, offsets, ws in rules:
+        out += f"""
+[[schemes.{key}.rules]]
+residue = {residue}
+offsets = {offsets}
+weights = [{", ".join(f'"{x}"' for x in ws)}]
+"""
+    return out
+
+
+def paper(pid="t", title="test"):
+    return f'\n[paper]\nid = "{pid}"\ntitle = "{title}"\nsource = "none.txt"\n'
+
 
 # binary, 4-point-like: w = 1/16 + s, v = 9/16 + s, s = sin(h)^2/(1 - 2 cos h), h = alpha/2^k.
 # s -> 0 like -h^2, so the limit mask is the 4-point scheme [-1, 0, 9, 16, 9, 0, -1]/16.
 # 1 - 2 cos h = 0 at h = pi/3: the weights have a pole at alpha = pi/3, k = 0.
-[schemes.b4]
-arity = 2
-level = "k"
-[schemes.b4.parameters.alpha]
-domain = "(0, pi]"
-[schemes.b4.weights]
-w = "1/16 + sin(alpha/2^k)^2/(1 - 2*cos(alpha/2^k))"
-v = "9/16 + sin(alpha/2^k)^2/(1 - 2*cos(alpha/2^k))"
-[[schemes.b4.rules]]
-residue = 0
-offsets = [0]
-weights = [1]
-[[schemes.b4.rules]]
-residue = 1
-offsets = [-1, 0, 1, 2]
-weights = ["-w", "v", "v", "-w"]
-
+B4_WEIGHTS = ('w = "1/16 + sin(alpha/2^k)^2/(1 - 2*cos(alpha/2^k))"\n'
+              'v = "9/16 + sin(alpha/2^k)^2/(1 - 2*cos(alpha/2^k))"')
+B4_RULES = [(0, [0], ["1"]), (1, [-1, 0, 1, 2], ["-w", "v", "v", "-w"])]
 # ternary exponential B-spline of order 2 with c = cos(alpha/3^(k+1)): a^k(z) =
 # 3 (1 + 2c z + (4c^2 - 1) z^2 + 2c z^3 + z^4)/((1 + 2c)^2 z^2); its limit (c = 1) is the
 # ternary linear B-spline (1 + z + z^2)^2/(3 z^2), C^0 with Hoelder exponent 1.  1 + 2c > 0
-# for alpha < 2 pi: no pole on (0, pi).
-[schemes.e3]
-arity = 3
-level = "k"
-[schemes.e3.parameters.alpha]
-domain = "(0, pi)"
-[schemes.e3.weights]
-c = "cos(alpha/3^(k+1))"
-[[schemes.e3.rules]]
-residue = 0
-offsets = [0]
-weights = ["3*(4*c^2 - 1)/(1 + 2*c)^2"]
-[[schemes.e3.rules]]
-residue = 1
-offsets = [0, 1]
-weights = ["6*c/(1 + 2*c)^2", "3/(1 + 2*c)^2"]
-[[schemes.e3.rules]]
-residue = 2
-offsets = [0, 1]
-weights = ["3/(1 + 2*c)^2", "6*c/(1 + 2*c)^2"]
+# for alpha < 2 pi: no pole on (0, pi).  With c = cos(alpha/3^k) (e3p): 1 + 2c = 0 at
+# alpha = 2 pi/3, k = 0.
+# the 4-point rules with a free weight w: p_2i = p_i, p_2i+1 = -w p_(i-1) + (1/2 + w)(p_i + p_(i+1)) - w p_(i+2)
+FOUR_POINT_RULES = [(0, [0], ["1"]), (1, [-1, 0, 1, 2], ["-w", "1/2 + w", "1/2 + w", "-w"])]
+E3_RULES = [(0, [0], ["3*(4*c^2 - 1)/(1 + 2*c)^2"]), (1, [0, 1], ["6*c/(1 + 2*c)^2", "3/(1 + 2*c)^2"]),
+            (2, [0, 1], ["3/(1 + 2*c)^2", "6*c/(1 + 2*c)^2"])]
 
-# the same with c = cos(alpha/3^k): 1 + 2c = 0 at alpha = 2 pi/3, k = 0
-[schemes.e3p]
-arity = 3
-level = "k"
-[schemes.e3p.parameters.alpha]
-domain = "(0, pi)"
-[schemes.e3p.weights]
-c = "cos(alpha/3^k)"
-[[schemes.e3p.rules]]
-residue = 0
-offsets = [0]
-weights = ["3*(4*c^2 - 1)/(1 + 2*c)^2"]
-[[schemes.e3p.rules]]
-residue = 1
-offsets = [0, 1]
-weights = ["6*c/(1 + 2*c)^2", "3/(1 + 2*c)^2"]
-[[schemes.e3p.rules]]
-residue = 2
-offsets = [0, 1]
-weights = ["3/(1 + 2*c)^2", "6*c/(1 + 2*c)^2"]
-"""
+
+def e3(domain="(0, pi)", key="e3", c="cos(alpha/3^(k+1))"):
+    return level_scheme(key, domain, f'c = "{c}"', E3_RULES, arity=3)
+
+
+HEADER = (paper() + level_scheme("b4", "(0, pi]", B4_WEIGHTS, B4_RULES) + e3()
+          + e3(key="e3p", c="cos(alpha/3^k)"))
 
 
 def claim(kind, stated, scheme, extra=""):
@@ -255,28 +234,7 @@ def test_quotient_must_be_a_laurent_polynomial(tmp_path):
 # a(z) = 1 + (1/2 + W)(z + 1/z) - W (z^3 + 1/z^3), which has the factor (1 + z)^2 for every W
 # (a(-1) = 0 = a'(-1)), and (1 + z)^4 exactly when W = 1/16 (a''(-1) = 16 W - 1).
 def four_point(w, domain, claims, extra_weights=""):
-    return f"""
-[paper]
-id = "r"
-title = "review"
-source = "none.txt"
-[schemes.s]
-arity = 2
-level = "k"
-[schemes.s.parameters.alpha]
-domain = "{domain}"
-[schemes.s.weights]
-w = "{w}"
-{extra_weights}
-[[schemes.s.rules]]
-residue = 0
-offsets = [0]
-weights = [1]
-[[schemes.s.rules]]
-residue = 1
-offsets = [-1, 0, 1, 2]
-weights = ["-w", "1/2 + w", "1/2 + w", "-w"]
-""" + claims
+    return rules_scheme(domain, f'w = "{w}"', FOUR_POINT_RULES, extra_weights=extra_weights) + claims
 
 
 def claims(*items):
@@ -506,7 +464,7 @@ weights = ["-w", "1/2 + w", "1/2 + w", "-w"]
 def test_support_from_the_end_weights(tmp_path):
     # e3 with c = cos(alpha/3^(k+1)); at alpha = 3 pi/2, k = 0: c = cos(pi/2) = 0, so the interior
     # weights a_(+-1)^0 = 6c/(1 + 2c)^2 vanish, the end weights a_(+-2)^0 = 3/(1 + 2c)^2 = 3 do not
-    text = HEADER.replace('domain = "(0, pi)"\n[schemes.e3.weights]', 'domain = "(0, 7*pi/4)"\n[schemes.e3.weights]')
+    text = paper() + e3("(0, 7*pi/4)")
     path = tmp_path / "s.toml"
     path.write_text(text + claim("nonstationary-support", "{ lower = -1, upper = 1 }", "e3",
                                  'at = { alpha = "3*pi/2" }'))
@@ -521,32 +479,9 @@ def test_support_from_the_end_weights(tmp_path):
 
 # ---------------------------------------------------------------- second review regressions
 def rules_scheme(domain, weights, rules, arity=2, extra_weights=""):
-    """A scheme with a weight w and the given rules [(residue, offsets, weights)]."""
-    out = f"""
-[paper]
-id = "r"
-title = "review"
-source = "none.txt"
-[schemes.s]
-arity = {arity}
-level = "k"
-[schemes.s.parameters.alpha]
-domain = "{domain}"
-[schemes.s.weights]
-{weights}
-{extra_weights}
-"""
-    for residue, offsets, ws in rules:
-        out += f"""
-[[schemes.s.rules]]
-residue = {residue}
-offsets = {offsets}
-weights = [{", ".join(f'"{x}"' for x in ws)}]
-"""
-    return out
+    """A paper with one scheme s: a weight w (and extra weights) and the given rules."""
+    return paper("r", "review") + level_scheme("s", domain, weights + "\n" + extra_weights, rules, arity)
 
-
-FOUR_POINT_RULES = [(0, [0], ["1"]), (1, [-1, 0, 1, 2], ["-w", "1/2 + w", "1/2 + w", "-w"])]
 
 
 @pytest.mark.parametrize("phantom", [
@@ -668,10 +603,7 @@ def test_a_pole_that_is_no_pi_multiple_is_named_exactly(tmp_path):
     assert abs(float(at["alpha_approx"]) - float(sympy.acos(sympy.Rational(1, 3)))) < 1e-8
 
 
-E3_AND_FOUR_POINT = rules_scheme(
-    "[0, pi)", 'c = "cos(alpha/3^(k+1))"',
-    [(0, [0], ["3*(4*c^2 - 1)/(1 + 2*c)^2"]), (1, [0, 1], ["6*c/(1 + 2*c)^2", "3/(1 + 2*c)^2"]),
-     (2, [0, 1], ["3/(1 + 2*c)^2", "6*c/(1 + 2*c)^2"])], arity=3)
+E3_AND_FOUR_POINT = rules_scheme("[0, pi)", 'c = "cos(alpha/3^(k+1))"', E3_RULES, arity=3)
 
 
 def test_alpha_zero_alone_is_the_stationary_scheme(tmp_path):

@@ -3,10 +3,11 @@
 The basic limit function phi of a scheme with mask a and arity m satisfies
 phi = sum_i a_i phi(m . - i); k steps of subdivision of the delta sequence,
 f^{k+1}_i = sum_j a_{i - m j} f^k_j, give values f^k_i close to phi(i / m^k) for a
-convergent scheme.  The figures use the exact mask rounded to floats and say so: they
-illustrate, no verdict rests on them.  Schemes are taken through the loader's Scheme
-(``laurent``) for every instance the claims fix (no free parameters, or the claim's ``at``);
-anything that has no such exact stationary mask (e.g. a level-dependent scheme) is skipped.
+convergent scheme.  The figures use the exact mask rounded to floats (subdivided by
+:mod:`verify.analysis.subdivide`) and say so: they illustrate, no verdict rests on them.
+Schemes are taken through the loader's Scheme (``laurent``) for every instance the claims
+fix (no free parameters, or the claim's ``at``); anything that has no such exact stationary
+mask (e.g. a level-dependent scheme) is skipped.
 """
 from __future__ import annotations
 
@@ -16,8 +17,11 @@ import re
 import textwrap
 from pathlib import Path
 
+from ..analysis.subdivide import subdivide_to
+
 MAX_FIGURES = 8            # per paper: the first instances, in the order the claims name them
 TARGET_POINTS = 128        # subdivide until m^k >= this (k = 7 binary, 5 ternary)
+PLOT_DPS = 20              # decimal digits of the subdivision; the plot rounds to floats
 _RC = {"svg.hashsalt": "subdivision-verify", "svg.fonttype": "none",
        "font.size": 9, "axes.titlesize": 9}
 
@@ -39,18 +43,14 @@ def instances(paper) -> list[tuple[str, dict]]:
     return found[:MAX_FIGURES]
 
 
-def limit_function(coefficients: dict[int, float], m: int, steps: int):
-    """(x, y): f^steps of the delta sequence at the points i / m^steps."""
+def limit_function(coefficients: dict, m: int, steps: int):
+    """(x, y) as float arrays, for plotting: f^steps of the delta sequence at the points
+    i / m^steps, by :func:`verify.analysis.subdivide.subdivide_to` (mpmath, then rounded to
+    floats; illustration only)."""
     import numpy as np
-    low = min(coefficients)
-    a = np.array([coefficients.get(i, 0.0) for i in range(low, max(coefficients) + 1)])
-    f, start = np.array([1.0]), 0
-    for _ in range(steps):
-        up = np.zeros(m * (len(f) - 1) + 1)
-        up[::m] = f
-        f, start = np.convolve(up, a), m * start + low
-    x = (start + np.arange(len(f))) / float(m) ** steps
-    return x, f
+    seq = subdivide_to([coefficients] * steps, m, dps=PLOT_DPS)
+    x = np.array([float(v) for v in seq.points()])
+    return x, np.array([float(v) for v in seq.values])
 
 
 def _figure(scheme, at):
