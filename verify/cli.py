@@ -33,6 +33,8 @@ def _add_budget(p):
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """Every subcommand and option in one declarative list (long, but one add_argument per
+    option and its --help text: split up, the help would be scattered)."""
     parser = argparse.ArgumentParser(
         prog="subdivision-verify",
         description="Re-derive the claims of papers on subdivision schemes from their masks "
@@ -176,44 +178,22 @@ def _read_baseline(path: Path) -> dict[str, str]:
     return baseline
 
 
-def cmd_check(args) -> int:
-    from .claims.engine import audit
-    from .core.loader import load_paper
-    from .render.json_out import document, dumps, verdict_map
-
-    budget = _budget(args)
-    files = _scheme_files(args.paths)
-    papers = [load_paper(f) for f in files]          # all input errors before any work
+def _refuse_undeclared_departures(papers) -> None:
+    """--strict: a claim (or reading) that departs from the printed text must say so."""
     from .claims.engine import departures, prepare
+    from .core.errors import InputError
     for p in papers:
-        prepared = prepare(p)
-        if args.strict:                  # a departure from the print must be declared
-            for item in prepared:
-                for sub in [item] + [r for _, r in item.readings]:
-                    found = departures(sub)
-                    if found and not sub.claim.interpretation.strip():
-                        from .core.errors import InputError
-                        raise InputError(sub.claim.where("interpretation"),
-                                         "; ".join(found) + ": declare the departure from the printed "
-                                         "text in 'interpretation' (--strict)")
-    if args.pdf and not args.latex:
-        from .core.errors import InputError, Where
-        raise InputError(Where("command line", field="--pdf"), "--pdf needs --latex DIR")
-    baseline = None
-    if args.baseline and not args.update_baseline:       # a bad baseline is bad input: before any work
-        baseline = _read_baseline(Path(args.baseline))
-    audits, done, total = [], 0, sum(len(p.claims) for p in papers)
-    for paper in papers:
-        if not args.quiet:
-            print(f"{paper.file}: {len(paper.claims)} claims", file=sys.stderr, flush=True)
-        audits.append(audit(paper, budget, _progress(args.quiet, paper, done, total),
-                            debug=args.debug, max_seconds=args.max_seconds_per_claim))
-        done += len(paper.claims)
-    doc = document(audits, budget, timing=not args.no_timing,
-                   max_seconds_per_claim=args.max_seconds_per_claim)
-    counts = doc["summary"]["verdicts"]
-    print(f"{doc['summary']['claims']} claims: "
-          + ", ".join(f"{v} {n}" for v, n in counts.items() if n))
+        for item in prepare(p):
+            for sub in [item] + [r for _, r in item.readings]:
+                found = departures(sub)
+                if found and not sub.claim.interpretation.strip():
+                    raise InputError(sub.claim.where("interpretation"),
+                                     "; ".join(found) + ": declare the departure from the printed "
+                                     "text in 'interpretation' (--strict)")
+
+
+def _write_outputs(args, doc, audits, baseline) -> None:
+    from .render.json_out import dumps
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(dumps(doc), encoding="utf-8")
@@ -227,6 +207,11 @@ def cmd_check(args) -> int:
         for line in write_reports(doc, audits, html_index=args.html, latex_dir=args.latex,
                                   pdf=args.pdf, log=log):
             print(f"subdivision-verify: {line}", file=sys.stderr)
+
+
+def _gate(args, doc, baseline) -> int:
+    """The exit status: verdicts against the baseline (or rewrite it), and --strict."""
+    from .render.json_out import verdict_map
     status = EXIT_OK
     if args.baseline:
         current = verdict_map(doc)
@@ -246,6 +231,37 @@ def cmd_check(args) -> int:
     if args.strict and any(c["verdict"] != "verified" for p in doc["papers"] for c in p["claims"]):
         status = EXIT_DIFFERS
     return status
+
+
+def cmd_check(args) -> int:
+    from .claims.engine import audit
+    from .core.errors import InputError, Where
+    from .core.loader import load_paper
+    from .render.json_out import document
+
+    budget = _budget(args)
+    papers = [load_paper(f) for f in _scheme_files(args.paths)]    # all input errors before any work
+    if args.strict:
+        _refuse_undeclared_departures(papers)
+    if args.pdf and not args.latex:
+        raise InputError(Where("command line", field="--pdf"), "--pdf needs --latex DIR")
+    baseline = None
+    if args.baseline and not args.update_baseline:       # a bad baseline is bad input: before any work
+        baseline = _read_baseline(Path(args.baseline))
+    audits, done, total = [], 0, sum(len(p.claims) for p in papers)
+    for paper in papers:
+        if not args.quiet:
+            print(f"{paper.file}: {len(paper.claims)} claims", file=sys.stderr, flush=True)
+        audits.append(audit(paper, budget, _progress(args.quiet, paper, done, total),
+                            debug=args.debug, max_seconds=args.max_seconds_per_claim))
+        done += len(paper.claims)
+    doc = document(audits, budget, timing=not args.no_timing,
+                   max_seconds_per_claim=args.max_seconds_per_claim)
+    counts = doc["summary"]["verdicts"]
+    print(f"{doc['summary']['claims']} claims: "
+          + ", ".join(f"{v} {n}" for v, n in counts.items() if n))
+    _write_outputs(args, doc, audits, baseline)
+    return _gate(args, doc, baseline)
 
 
 def cmd_report(args) -> int:
@@ -291,7 +307,7 @@ def cmd_analyze(args) -> int:
             raise InputError(Where("command line", field="--optimum"),
                              "--optimum needs --parameter and --interval")
         print(optimum_text(args.arity, args.mask, args.lowest, args.parameter, args.interval,
-                           args.optimum))
+                           args.optimum, _budget(args)))
     elif args.parameter is not None:
         print(family_text(args.arity, args.mask, args.lowest, args.parameter, args.interval,
                           _budget(args)))

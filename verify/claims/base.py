@@ -1,21 +1,23 @@
 """Claim kinds: each parses its 'stated' table and derives a verdict from the mask.
 
 A kind never stores an expected answer: ``check`` derives the value from the scheme
-(through :class:`~verify.analysis.stationary.StationaryAnalysis`) and compares it with
-what the paper states.
+(through the analysis facades, :class:`~verify.analysis.stationary.StationaryAnalysis` and
+:class:`~verify.analysis.family.FamilyAnalysis`) and compares it with what the paper states.
+The contract every kind follows is on :class:`Kind` and in docs/kinds.md.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from typing import Any, ClassVar
 
 import flint
 import sympy
 
+from ..analysis.family import FamilyAnalysis
 from ..analysis.stationary import Budget, StationaryAnalysis
 from ..core.errors import InputError
 from ..core.expr import PrintedDecimal
-from ..core.loader import ValueReader
+from ..core.reader import ValueReader
 from ..core.scheme import Claim, Paper, Scheme
 from .verdict import Method, Result, Verdict
 
@@ -27,7 +29,41 @@ def register(cls):
     return cls
 
 
+@dataclass(frozen=True)
+class Stated:
+    """Base of the typed records that ``Kind.parse`` returns (one frozen dataclass per kind).
+
+    Fields are read as attributes; ``record["field"]`` reads the same field, for callers that
+    look at a prepared claim by field name.
+    """
+
+    def __getitem__(self, name: str) -> Any:
+        if name not in {f.name for f in fields(self)}:
+            raise KeyError(name)
+        return getattr(self, name)
+
+
 class Kind:
+    """One kind of claim: ``parse`` reads the stated fields once, ``check`` derives the verdict.
+
+    The contract (docs/kinds.md has a worked template):
+
+    * ``parse(reader, claim, scheme, paper)`` is the only place that reads the claim's stated
+      fields (through ``reader``, a :class:`~verify.core.reader.ValueReader`, which rejects
+      unknown and malformed fields with the file, claim and field in the message: exit 2).  It
+      returns a frozen, typed :class:`Stated` record, validated completely: a bad input is an
+      :class:`~verify.core.errors.InputError` here (use :func:`bad`), never in ``check``.
+    * ``check(ctx, stated)`` never parses and never reads raw fields: it asks a facade
+      (``ctx.analysis()``, ``ctx.analysis(key, at)``, ``ctx.family(name)``) and maps the
+      structured result to a :class:`~verify.claims.verdict.Result`.  It does no mathematics
+      of its own beyond comparing the stated with the derived value.
+    * Verdicts: ``verified`` only with every hypothesis of the theorem applied certified
+      (exact or certified-interval method); ``gap`` names the missing theorem or hypothesis;
+      ``inconclusive`` says what was tried and which budget to raise.  Phrases shared between
+      kinds live in :mod:`verify.claims.evidence`; a kind never imports another kind.
+    * Register the class with :func:`register`; ``name`` is the ``kind`` string of the scheme
+      file, ``summary`` the line ``subdivision-verify kinds`` prints.
+    """
     name: ClassVar[str]
     summary: ClassVar[str] = ""
     needs_scheme: ClassVar[bool] = True
@@ -37,7 +73,7 @@ class Kind:
     nonstationary: ClassVar[bool] = False      # about level-dependent masks a^k
 
     def parse(self, reader: ValueReader, claim: Claim, scheme: Scheme | None,
-              paper: Paper) -> Any:
+              paper: Paper) -> Stated:
         raise NotImplementedError
 
     def check(self, ctx: "CheckContext", stated: Any) -> Result:
@@ -59,15 +95,29 @@ class CheckContext:
 
     @property
     def scheme(self) -> Scheme:
-        return self.paper.schemes[self.claim.scheme]
+        return self._scheme(None)
+
+    def _scheme(self, key: str | None) -> Scheme:
+        key = key or self.claim.scheme
+        if key is None:             # the engine gives a scheme to every kind that needs one
+            raise ValueError(f"claim {self.claim.id} names no scheme")
+        return self.paper.schemes[key]
 
     def analysis(self, scheme_key: str | None = None, at=None) -> StationaryAnalysis:
-        scheme = self.paper.schemes[scheme_key or self.claim.scheme]
+        scheme = self._scheme(scheme_key)
         values = self.claim.at if at is None and scheme_key is None else (at or {})
         key = (scheme.key, tuple(sorted((k, str(v)) for k, v in values.items())))
         if key not in self.cache:
             self.cache[key] = StationaryAnalysis(scheme.laurent(values), scheme.arity, self.budget)
         return self.cache[key]
+
+    def family(self, parameter: str, domain=None, scheme_key: str | None = None) -> FamilyAnalysis:
+        """The family facade of the claim's scheme in one parameter (the others fixed by the
+        claim's 'at'); its members are the analyses of this context's cache."""
+        scheme = self._scheme(scheme_key)
+        fixed = dict(self.claim.at)
+        return FamilyAnalysis(scheme, scheme.arity, parameter, domain, self.budget, fixed=fixed,
+                              member=lambda value: self.analysis(scheme.key, {**fixed, parameter: value}))
 
 
 # ---------------------------------------------------------------- value helpers

@@ -130,7 +130,7 @@ def rests_on(graph: Mapping[str, Sequence[str]], verdicts: Mapping[str, Verdict]
                     via, step = [], node
                     while step != start:
                         via.append(step)
-                        step = parent[step]
+                        step = parent[step]  # type: ignore[assignment]  # only start has parent None
                     found.append(Dependency(dep, verdict, tuple(reversed(via))))
         out[start] = tuple(found)
     return out

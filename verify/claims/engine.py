@@ -10,12 +10,12 @@ from ..analysis.stationary import Budget
 from ..core import loader
 from ..core.errors import InputError
 from ..core.limits import TimeLimitExceeded, time_limit
-from ..core.loader import ValueReader
+from ..core.reader import ValueReader
 from ..core.scheme import Claim, Paper
 from . import kinds  # noqa: F401  (registers the claim kinds)
 from .base import KINDS, CheckContext, Kind, inconclusive
 from .dependencies import Dependency, check_graph, claim_rests_on
-from .verdict import Result
+from .verdict import Result, Verdict
 
 
 class InternalError(RuntimeError):
@@ -40,12 +40,22 @@ class ClaimOutcome:
     rests_on: tuple[Dependency, ...] = ()
     readings: tuple[tuple[str, Result], ...] = ()    # the verdict of each other reading
 
+    def __repr__(self) -> str:
+        return f"ClaimOutcome({self.claim.id}: {self.result.verdict.value}, {self.result.method.value})"
+
 
 @dataclass(frozen=True)
 class PaperAudit:
     paper: Paper
     outcomes: tuple[ClaimOutcome, ...]
     facts: tuple[dict, ...] = ()          # derived facts of every scheme the claims touch
+
+    def __repr__(self) -> str:
+        counts: dict[str, int] = {}
+        for o in self.outcomes:
+            counts[o.result.verdict.value] = counts.get(o.result.verdict.value, 0) + 1
+        tally = ", ".join(f"{v.value} {counts[v.value]}" for v in Verdict if v.value in counts)
+        return f"PaperAudit({self.paper.id}: {len(self.outcomes)} claims; {tally or 'none'})"
 
 
 MAX_FACT_MATRIX = 40       # transition matrices larger than this are not analysed for facts

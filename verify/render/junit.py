@@ -46,7 +46,10 @@ def _derivation(c: dict) -> str:
 
 
 def junit_xml(doc: dict, baseline: dict[str, str] | None = None) -> str:
-    """The JUnit XML text; ``baseline`` maps 'paper-id/claim-id' to the expected verdict."""
+    """The JUnit XML text; ``baseline`` maps 'paper-id/claim-id' to the expected verdict.
+
+    One pass that builds the document top-down (suite, case, failure, properties, output),
+    in the order the readers of JUnit files expect; kept whole so the order is visible."""
     root = ET.Element("testsuites", name="subdivision-verify")
     total = failed = 0
     seen = set()

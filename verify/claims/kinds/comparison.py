@@ -1,8 +1,28 @@
 """Claims that compare a scheme with peer schemes (support size, smoothness class)."""
 from __future__ import annotations
 
-from ...core.loader import ValueReader, exact_value
-from ..base import Kind, bad, fmt, inconclusive, matches, refuted, register, verified
+from dataclasses import dataclass
+
+import sympy
+
+from ...core.reader import ValueReader, exact_value
+from ..base import Kind, Stated, bad, fmt, inconclusive, matches, refuted, register, verified
+
+Peer = tuple[str, tuple]         # (scheme key, ((parameter, value), ...)), from _peer_list
+
+
+@dataclass(frozen=True)
+class ComparisonStated(Stated):
+    peers: tuple[Peer, ...]
+    support: str | None          # 'smaller' | 'larger'
+    smoothness: str | None       # 'higher'
+
+
+@dataclass(frozen=True)
+class SupportComparisonStated(Stated):
+    peer: Peer
+    relation: str                # 'smaller' | 'larger'
+    peer_support: tuple[sympy.Expr | None, sympy.Expr | None]    # the peer's support as stated
 
 
 def _peer_list(reader, claim, paper_schemes):
@@ -28,9 +48,9 @@ def _peer_list(reader, claim, paper_schemes):
         if missing:
             bad(claim, f"stated.peers[{n}].at", f"no value for parameter(s) {', '.join(sorted(missing))}")
         sub.finish()
-        if (key, at) in peers:
+        if any((key, at) == (k, dict(a)) for k, a in peers):
             bad(claim, f"stated.peers[{n}]", f"peer {key}" + (f" at {at}" if at else "") + " is given twice")
-        peers.append((key, at))
+        peers.append((key, tuple(at.items())))
     return peers
 
 
@@ -50,10 +70,9 @@ class ComparisonKind(Kind):
         smoothness = reader.string("smoothness", required=False, choices={"higher"})
         if support is None and smoothness is None:
             bad(claim, "stated", "give 'support' and/or 'smoothness'")
-        return {"peers": _peer_list(reader, claim, paper.schemes), "support": support,
-                "smoothness": smoothness}
+        return ComparisonStated(tuple(_peer_list(reader, claim, paper.schemes)), support, smoothness)
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: ComparisonStated):
         own = ctx.analysis()
         evidence, info, failures = [], {}, []
         own_size = own.support_size
@@ -62,18 +81,19 @@ class ComparisonKind(Kind):
                                   "class": own_exact}
         evidence.append(f"{ctx.claim.scheme}: support size {own_size}, " + _class(own_low, own_exact))
         undecided = []
-        for key, at in stated["peers"]:
+        for key, values in stated.peers:
+            at = dict(values)
             peer = ctx.analysis(key, at)
             size = peer.support_size
             p_low, p_exact = peer.regularity.certified_class, peer.regularity.exact_class
             label = key + (" (" + ", ".join(f"{k} = {v}" for k, v in at.items()) + ")" if at else "")
             info[label] = {"support_size": str(size), "certified_class": p_low, "class": p_exact}
             evidence.append(f"{label}: support size {size}, " + _class(p_low, p_exact))
-            if stated["support"] == "smaller" and not own_size < size:
+            if stated.support == "smaller" and not own_size < size:
                 failures.append(f"support size {own_size} is not smaller than {size} ({label})")
-            if stated["support"] == "larger" and not own_size > size:
+            if stated.support == "larger" and not own_size > size:
                 failures.append(f"support size {own_size} is not larger than {size} ({label})")
-            if stated["smoothness"] == "higher":
+            if stated.smoothness == "higher":
                 # classes decided both ways by verify.analysis.regularity (stable shifts decided)
                 if p_exact is not None and own_low > p_exact:
                     continue
@@ -109,11 +129,12 @@ class SupportComparisonKind(Kind):
         relation = reader.string("relation", choices={"smaller", "larger"})
         lo = reader.number("peer_lower", required=False, rational=True)
         hi = reader.number("peer_upper", required=False, rational=True)
-        return {"peer": peers[0], "relation": relation, "peer_support": (lo, hi)}
+        return SupportComparisonStated(peers[0], relation, (lo, hi))
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: SupportComparisonStated):
         own = ctx.analysis()
-        key, at = stated["peer"]
+        key, values = stated.peer
+        at = dict(values)
         peer = ctx.analysis(key, at)
         plo, phi = peer.shifted_limit_support
         evidence = [f"{ctx.claim.scheme}: support {fmt(list(own.shifted_limit_support))}, size {own.support_size}",
@@ -121,15 +142,15 @@ class SupportComparisonKind(Kind):
         info = {"own_size": str(own.support_size), "peer_size": str(peer.support_size),
                 "peer_support": f"[{plo}, {phi}]"}
         wrong = []
-        lo, hi = stated["peer_support"]
+        lo, hi = stated.peer_support
         if lo is not None and not matches(lo, plo):
             wrong.append(f"the support of {key} starts at {plo}")
         if hi is not None and not matches(hi, phi):
             wrong.append(f"the support of {key} ends at {phi}")
-        holds = (own.support_size < peer.support_size if stated["relation"] == "smaller"
+        holds = (own.support_size < peer.support_size if stated.relation == "smaller"
                  else own.support_size > peer.support_size)
         if not holds:
-            wrong.append(f"size {own.support_size} is not {stated['relation']} than {peer.support_size}")
+            wrong.append(f"size {own.support_size} is not {stated.relation} than {peer.support_size}")
         if wrong:
             return refuted(info, evidence + wrong, "; ".join(wrong))
         return verified(info, evidence)

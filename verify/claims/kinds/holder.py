@@ -1,14 +1,28 @@
 """Claims about Hoelder regularity (Rioul 1992; Dyn-Levin 2002)."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import flint
 import sympy
 
 from ...analysis.arbeval import arb_value
 from ...core.expr import PrintedDecimal
 from ...core.precision import exact_ball, interval_text, working_precision
-from ..base import Kind, bad, discrepancy, fmt, gap, inconclusive, rat, refuted, register, verified
+from ..base import Kind, Stated, bad, discrepancy, fmt, gap, inconclusive, rat, refuted, register, verified
 from ..verdict import Method
+
+
+@dataclass(frozen=True)
+class HolderStated(Stated):
+    value: sympy.Expr | PrintedDecimal        # the stated exponent (a printed decimal covers its rounding)
+
+
+@dataclass(frozen=True)
+class NormFormulaStated(Stated):
+    order: int                   # n of (1/m) S_n in the formula
+    offset: sympy.Expr           # c in R_H = c + v^k
+    steps: int                   # v^1 .. v^steps are compared
 
 
 def holder_lines(an) -> tuple[dict, list[str]]:
@@ -69,9 +83,9 @@ class HolderExponentKind(Kind):
         value = reader.number("value")
         if not isinstance(value, PrintedDecimal) and not value.is_real:
             bad(claim, "stated.value", "expected a real number")
-        return {"value": value}
+        return HolderStated(value)
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: HolderStated):
         an = ctx.analysis()
         if not an.sum_rules:
             sums = ", ".join(str(v) for v in an.submask_sums)
@@ -80,7 +94,7 @@ class HolderExponentKind(Kind):
                            "the scheme does not converge: it has no Hoelder exponent")
         info, lines = holder_lines(an)
         ex = an.regularity.exponent
-        value = stated["value"]
+        value = stated.value
         conv = an.regularity.convergence
         if conv.holds is False:      # phi has an exponent, but the scheme has no limit functions
             return refuted(info, list(conv.lines) + lines,
@@ -149,20 +163,19 @@ class HolderNormFormulaKind(Kind):
         if steps > 22 or scheme.arity ** steps > 2 ** 22:      # as a norm claim; no huge power
             bad(claim, "stated.check_steps", f"{scheme.arity}^{steps} residue classes are beyond "
                                              "the exact norm's size limit (2^22)")
-        return {"order": reader.integer("difference", minimum=1),
-                "offset": reader.exact("offset"),
-                "steps": steps}
+        order = reader.integer("difference", minimum=1)
+        return NormFormulaStated(order, reader.exact("offset"), steps)
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: NormFormulaStated):
         an = ctx.analysis()
-        n, m = stated["order"], an.m
+        n, m = stated.order, an.m
         if not an.sum_rules:
             return refuted({"submask_sums": [str(v) for v in an.submask_sums]},
                            ["the sub-mask sums are not all 1"],
                            "the scheme does not converge: it has no Hoelder regularity")
         if n > an.factors:
             return refuted({"smoothing_factors": an.factors}, [f"a_{n} does not exist"], f"S_{n} does not exist")
-        norms = [an.norm(n, k).value for k in range(1, stated["steps"] + 1)]
+        norms = [an.norm(n, k).value for k in range(1, stated.steps + 1)]
         vs = [-(flint.arb(v).log() / flint.arb(m).log()) / k for k, v in enumerate(norms, start=1)]
         info, lines = holder_lines(an)
         info["v_k"] = [str(v) for v in vs]
@@ -171,8 +184,8 @@ class HolderNormFormulaKind(Kind):
         h = ex.rioul
         enc = h.jsr
         norm1 = rat(norms[0])
-        if n != h.order or sympy.simplify(stated["offset"] - (n - 1)) != 0:
-            return inconclusive(info, lines + [f"the formula uses S_{n} with offset {stated['offset']}; "
+        if n != h.order or sympy.simplify(stated.offset - (n - 1)) != 0:
+            return inconclusive(info, lines + [f"the formula uses S_{n} with offset {stated.offset}; "
                                                f"Rioul's exponent uses the last difference scheme S_{h.order} "
                                                f"with offset {h.order - 1}, so the two are not compared"])
         rho_is_norm = enc.exact is not None and sympy.simplify(enc.exact - norm1) == 0

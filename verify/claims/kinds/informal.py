@@ -4,8 +4,15 @@ The file author says why; the verdict is 'uncheckable' with that reason.
 """
 from __future__ import annotations
 
-from ..base import Kind, bad, register
+from dataclasses import dataclass
+
+from ..base import Kind, Stated, bad, register
 from ..verdict import Method, Result, Verdict
+
+
+@dataclass(frozen=True)
+class UncheckableStated(Stated):
+    reason: str                  # why the claim cannot be checked, shown as the evidence
 
 
 @register
@@ -19,7 +26,7 @@ class UncheckableKind(Kind):
         reason = reader.string("reason")
         if not reason.strip():
             bad(claim, "stated.reason", "say why the claim cannot be checked")
-        return {"reason": reason}
+        return UncheckableStated(reason)
 
-    def check(self, ctx, stated):
-        return Result(Verdict.UNCHECKABLE, Method.NONE, {}, (stated["reason"],))
+    def check(self, ctx, stated: UncheckableStated):
+        return Result(Verdict.UNCHECKABLE, Method.NONE, {}, (stated.reason,))

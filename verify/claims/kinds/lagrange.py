@@ -1,18 +1,46 @@
 """Claims about constructions from Lagrange interpolation (Ko, Lee, Yoon 2007, sec. 2)."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import flint
 import sympy
 
 from ...analysis.reproduction import reproduction_degree
 from ...core.laurent import Laurent, to_fmpq
 from ...core.scheme import lagrange_function
-from ..base import Kind, bad, discrepancy, fmt, refuted, register, verified
+from ..base import Kind, Stated, bad, discrepancy, fmt, refuted, register, verified
 
 X = sympy.Symbol("x")
 
 
 MAX_NODES = 32      # symbolic Lagrange polynomials: 2000 nodes ran for minutes
+
+
+@dataclass(frozen=True)
+class PolynomialsStated(Stated):
+    nodes: tuple[int, ...]                   # Lagrange nodes
+    polynomials: dict                        # node -> stated polynomial in x
+
+
+@dataclass(frozen=True)
+class BSplineStated(Stated):
+    degree: int
+    polynomials: dict                        # basis index -> stated polynomial in w
+
+
+@dataclass(frozen=True)
+class ReproductionStated(Stated):
+    nodes: tuple[int, ...]
+    degree: int
+
+
+@dataclass(frozen=True)
+class SystemStated(Stated):
+    n: tuple[int, ...]                       # the constructions solved, (2n+2) points each
+    points: tuple[sympy.Expr, ...]           # x_j, one per rule
+    sign: int                                # +1: a_{j + m k} as printed; -1: a_{j - m k}
+    scheme_n: int | None                     # the n whose mask is the scheme's
 
 
 def _integer_key(claim, key: str, message: str) -> int:
@@ -41,7 +69,7 @@ class LagrangeBasisKind(Kind):
             bad(claim, "stated.nodes", f"more than {MAX_NODES} nodes are not supported")
         table = reader.table_of("polynomials", required=True)
         polys = {}
-        from ...core.loader import exact_value
+        from ...core.reader import exact_value
         for key, text in table.items():
             node = _integer_key(claim, key, "keys must be integer nodes written plainly, e.g. \"-1\"")
             if node in polys:
@@ -49,12 +77,12 @@ class LagrangeBasisKind(Kind):
             if node not in nodes:
                 bad(claim, f"stated.polynomials.{key}", f"{node} is not one of the nodes")
             polys[node] = exact_value(text, claim.where(f"stated.polynomials.{key}"), {"x": X})
-        return {"nodes": nodes, "polynomials": polys}
+        return PolynomialsStated(tuple(nodes), polys)
 
-    def check(self, ctx, stated):
-        L = lagrange_function(stated["nodes"])
+    def check(self, ctx, stated: PolynomialsStated):
+        L = lagrange_function(list(stated.nodes))
         evidence, wrong, info = [], [], {}
-        for node, poly in sorted(stated["polynomials"].items()):
+        for node, poly in sorted(stated.polynomials.items()):
             derived = L(sympy.Integer(node), X)
             info[str(node)] = str(sympy.factor(derived))
             same = sympy.expand(poly - derived) == 0
@@ -80,7 +108,7 @@ class BSplineBasisKind(Kind):
         if degree > 15:
             bad(claim, "stated.degree", "degree above 15 is not supported")
         table = reader.table_of("polynomials", required=True)
-        from ...core.loader import exact_value
+        from ...core.reader import exact_value
         W = sympy.Symbol("w")
         polys = {}
         for key, text in table.items():
@@ -90,15 +118,15 @@ class BSplineBasisKind(Kind):
             if index in polys:
                 bad(claim, f"stated.polynomials.{key}", f"index {index} is given twice")
             polys[index] = exact_value(text, claim.where(f"stated.polynomials.{key}"), {"w": W})
-        return {"degree": degree, "polynomials": polys}
+        return BSplineStated(degree, polys)
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: BSplineStated):
         from ...core.scheme import bspline_piece
         W = sympy.Symbol("w")
-        d = stated["degree"]
+        d = stated.degree
         evidence, wrong, info = [f"uniform B-spline of degree {d}: B_j(w) = N(w + {d} - j), "
                                  "N the cardinal B-spline in truncated-power form"], [], {}
-        for j, poly in sorted(stated["polynomials"].items()):
+        for j, poly in sorted(stated.polynomials.items()):
             derived = bspline_piece(d, j, W)
             info[str(j)] = str(sympy.factor(derived))
             same = sympy.expand(poly - derived) == 0
@@ -125,10 +153,10 @@ class LagrangeReproductionKind(Kind):
         degree = reader.integer("degree", minimum=0)
         if degree > MAX_NODES:       # symbolic p of degree d: d + 1 coefficients, cost grows fast
             bad(claim, "stated.degree", f"degree above {MAX_NODES} is not supported")
-        return {"nodes": nodes, "degree": degree}
+        return ReproductionStated(tuple(nodes), degree)
 
-    def check(self, ctx, stated):
-        nodes, d = stated["nodes"], stated["degree"]
+    def check(self, ctx, stated: ReproductionStated):
+        nodes, d = list(stated.nodes), stated.degree
         L = lagrange_function(nodes)
         cs = sympy.symbols(f"c0:{d + 1}")
         p = sum(c * X ** i for i, c in enumerate(cs))
@@ -177,7 +205,7 @@ class LagrangeSystemKind(Kind):
         if sign not in (1, -1):
             bad(claim, "stated.index_sign", "must be 1 or -1")
         scheme_n = reader.integer("scheme_n", required=False)
-        return {"n": ns, "points": points, "sign": sign, "scheme_n": scheme_n}
+        return SystemStated(tuple(ns), tuple(points), sign, scheme_n)
 
     def _solve(self, m, n, points, sign) -> Laurent:
         """Solve sum_k a_{j + m sign k} k^e = x_j^e (e = 0..2n+1) exactly, for each rule j."""
@@ -192,11 +220,11 @@ class LagrangeSystemKind(Kind):
                 terms[j + m * sign * k] = sol[idx, 0]
         return Laurent.from_dict(terms)
 
-    def _outcome(self, ctx, stated, sign):
+    def _outcome(self, ctx, stated: SystemStated, sign):
         m = ctx.scheme.arity
         evidence, info, ok, mismatch = [], {}, True, None
-        for n in stated["n"]:
-            mask = self._solve(m, n, stated["points"], sign)
+        for n in stated.n:
+            mask = self._solve(m, n, stated.points, sign)
             deg = reproduction_degree(mask, m)
             info[f"n={n}"] = {"lowest": mask.low, "coefficients": fmt(mask.coeffs()),
                               "reproduction_degree": deg}
@@ -204,13 +232,13 @@ class LagrangeSystemKind(Kind):
                             f"from index {mask.low}: {fmt(mask.coeffs())}; reproduces degree {deg}"
                             f" (needed {2 * n + 1})")
             ok = ok and deg >= 2 * n + 1
-            if stated["scheme_n"] == n and mask != ctx.analysis().a:
+            if stated.scheme_n == n and mask != ctx.analysis().a:
                 mismatch = _relation(mask, ctx.analysis().a)
         return ok, mismatch, info, evidence
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: SystemStated):
         m = ctx.scheme.arity
-        sign = stated["sign"]
+        sign = stated.sign
         ok, mismatch, info, evidence = self._outcome(ctx, stated, sign)
         if ok and not mismatch:
             return verified(info, evidence)
@@ -224,5 +252,5 @@ class LagrangeSystemKind(Kind):
                                evidence + [f"with {other} instead:"] + evidence2,
                                f"with {other} in place of {printed} the systems give masks reproducing "
                                "degree 2n+1" + (", and for the scheme's n its mask"
-                                                if stated["scheme_n"] is not None else ""))
+                                                if stated.scheme_n is not None else ""))
         return refuted(info, evidence, "the solutions do not reproduce degree 2n+1")

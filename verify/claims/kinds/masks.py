@@ -2,19 +2,61 @@
 values at the roots of unity, smoothing factors, interpolating or approximating."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import sympy
 
 from ...core.laurent import Laurent, to_fmpq
-from ...core.loader import MAX_INDEX, ValueReader
-from ..base import Kind, bad, discrepancy, fmt, matches, rat, refuted, register, verified
+from ...core.reader import ValueReader
+from ...core.symbolic import MAX_INDEX
+from ..base import Kind, Stated, bad, discrepancy, fmt, matches, rat, refuted, register, verified
 from ..verdict import Result
+
+
+@dataclass(frozen=True)
+class MaskStated(Stated):
+    order: int                            # 0: the mask a; n: the divided-difference mask a_n
+    coefficients: tuple[sympy.Expr, ...]  # rational, already times the stated 'scale'
+    lowest: int | None                    # None: only the coefficient sequence is compared
+    steps: int | None                     # L of b^[n,L] = a_n^[L] / m^L
+    factor: sympy.Expr | None             # a formula printed beside the list: b = factor * a_n
+    times: sympy.Expr = sympy.Integer(1)  # compare with times * the derived mask (a departure)
+
+
+@dataclass(frozen=True)
+class RulesStated(Stated):
+    rules: tuple[tuple[int, dict], ...]   # (residue, {offset t: weight w_t}) per stated rule
+
+
+@dataclass(frozen=True)
+class SubmaskSumsStated(Stated):
+    order: int
+    values: tuple[sympy.Expr, ...]        # one per residue
+
+
+@dataclass(frozen=True)
+class SymbolValuesStated(Stated):
+    order: int
+    at_one: sympy.Expr | None
+    at_roots: sympy.Expr | None           # the value at every nontrivial m-th root of unity
+
+
+@dataclass(frozen=True)
+class FactorsStated(Stated):
+    at_least: int | None
+    exactly: int | None
+
+
+@dataclass(frozen=True)
+class TypeStated(Stated):
+    type: str                             # 'interpolating' | 'approximating'
 
 
 def _difference_order(reader, claim):
     return reader.integer("difference", required=False, default=0, minimum=0)
 
 
-def _derived_mask(ctx, order: int) -> Laurent:
+def _derived_mask(ctx, order: int) -> Laurent | None:
     an = ctx.analysis()
     if order > an.factors:
         return None
@@ -92,42 +134,42 @@ class MaskKind(Kind):
         factor = reader.exact("factor", required=False)
         if factor is not None and not factor.is_Rational:
             bad(claim, "stated.factor", f"expected an exact rational factor, got {factor}")
-        return {"order": order, "coefficients": coeffs, "lowest": lowest, "steps": steps,
-                "factor": factor, "times": times}
+        return MaskStated(order, tuple(coeffs), lowest, steps, factor, times)
 
-    def departures(self, stated):
-        if stated["times"] != 1:
-            return [f"stated.times = {stated['times']}: the coefficients are compared with a multiple "
+    def departures(self, stated: MaskStated):
+        if stated.times != 1:
+            return [f"stated.times = {stated.times}: the coefficients are compared with a multiple "
                     "of the derived mask, not with the mask itself"]
         return []
 
-    def check(self, ctx, stated):
-        from ...analysis.norms import iterated_symbol
-        order, steps = stated["order"], stated["steps"]
+    def check(self, ctx, stated: MaskStated):
+        order, steps = stated.order, stated.steps
         base = _derived_mask(ctx, order)
         if base is None:
             return _no_difference(ctx, order)
         m = ctx.analysis().m
         name = _mask_name(order)
-        if stated.get("times", 1) != 1:
-            base = base * to_fmpq(stated["times"])
-            name = f"({stated['times']}) {name}"
+        if stated.times != 1:
+            base = base * to_fmpq(stated.times)
+            name = f"({stated.times}) {name}"
         if steps is None:
             target, label, power = base, name, base
         else:
-            power = iterated_symbol(base, m, steps)
+            power = ctx.analysis().iterated_difference(order, steps)    # (c b)^[L] = c^L b^[L]
+            if stated.times != 1:
+                power = power * to_fmpq(stated.times) ** steps
             target, label = power / m ** steps, f"b^[{order},{steps}] = {name}^[{steps}]/{m}^{steps}"
         info = {"mask": label, "lowest": target.low, "highest": target.high,
                 "coefficients": fmt(target.coeffs())}
         evidence = [f"{label} derived from the scheme's definition: lowest index {target.low}, "
                     f"coefficients {fmt(target.coeffs())}"]
-        status, lines = _compare_lists(stated["coefficients"], stated["lowest"], target)
+        status, lines = _compare_lists(stated.coefficients, stated.lowest, target)
         evidence += lines
         factor_ok = True
-        if stated["factor"] is not None:
-            claimed = power * to_fmpq(stated["factor"])
+        if stated.factor is not None:
+            claimed = power * to_fmpq(stated.factor)
             factor_ok = claimed == target
-            evidence.append(f"the stated formula {stated['factor']} * {name}"
+            evidence.append(f"the stated formula {stated.factor} * {name}"
                             + (f"^[{steps}]" if steps else "")
                             + (" agrees with the definition" if factor_ok else
                                f" gives {fmt(claimed.coeffs())}, not the displayed coefficients"))
@@ -135,7 +177,7 @@ class MaskKind(Kind):
             return verified(info, evidence)
         if status == "same":
             return discrepancy(info, evidence, f"the displayed coefficients are those of {label}; "
-                                               f"the factor {stated['factor']} is wrong")
+                                               f"the factor {stated.factor} is wrong")
         if status == "shifted":
             return discrepancy(info, evidence, f"{label} starts at index {target.low}")
         return refuted(info, evidence, f"{label} = {fmt(target.coeffs())} from index {target.low}")
@@ -171,14 +213,14 @@ class RulesKind(Kind):
                 bad(claim, f"stated.rules[{n}].residue", f"residue {residue} is given twice")
             sub.finish()
             rules.append((residue, dict(zip(offsets, weights))))
-        return rules
+        return RulesStated(tuple(rules))
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: RulesStated):
         an = ctx.analysis()
         a, m = an.a, an.m
         evidence, wrong = [], []
         derived_rules = {}
-        for residue, weights in stated:
+        for residue, weights in stated.rules:
             derived = {}
             for i, c in a.terms().items():
                 if (residue - i) % m == 0:
@@ -215,18 +257,17 @@ class SubmaskSumsKind(Kind):
             bad(claim, "stated", "give either 'value' (all sums equal) or 'values' (one per residue)")
         if values is not None and len(values) != scheme.arity:
             bad(claim, "stated.values", f"expected {scheme.arity} values, one per residue")
-        return {"order": order, "values": values or [value] * scheme.arity}
+        return SubmaskSumsStated(order, tuple(values or [value] * scheme.arity))
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: SubmaskSumsStated):
         an = ctx.analysis()
-        derived = _derived_mask(ctx, stated["order"])
+        derived = _derived_mask(ctx, stated.order)
         if derived is None:
-            return _no_difference(ctx, stated["order"])
-        from ...analysis.symbol import submask_sums
-        sums = submask_sums(derived, an.m)
-        info = {"mask": _mask_name(stated["order"]), "submask_sums": [str(s) for s in sums]}
-        evidence = [f"sum_j {_mask_name(stated['order'])}_({an.m}j+{r}) = {s}" for r, s in enumerate(sums)]
-        wrong = [r for r, (s, d) in enumerate(zip(stated["values"], sums)) if not matches(s, d)]
+            return _no_difference(ctx, stated.order)
+        sums = an.difference_submask_sums(stated.order)
+        info = {"mask": _mask_name(stated.order), "submask_sums": [str(s) for s in sums]}
+        evidence = [f"sum_j {_mask_name(stated.order)}_({an.m}j+{r}) = {s}" for r, s in enumerate(sums)]
+        wrong = [r for r, (s, d) in enumerate(zip(stated.values, sums)) if not matches(s, d)]
         if not wrong:
             return verified(info, evidence)
         return refuted(info, evidence, "sub-mask sums are " + fmt(sums))
@@ -243,27 +284,27 @@ class SymbolValuesKind(Kind):
         at_roots = reader.exact("at_roots", required=False, rational=True)
         if at_one is None and at_roots is None:
             bad(claim, "stated", "give 'at_one' and/or 'at_roots'")
-        return {"order": order, "at_one": at_one, "at_roots": at_roots}
+        return SymbolValuesStated(order, at_one, at_roots)
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: SymbolValuesStated):
         an = ctx.analysis()
-        derived = _derived_mask(ctx, stated["order"])
+        derived = _derived_mask(ctx, stated.order)
         if derived is None:
-            return _no_difference(ctx, stated["order"])
+            return _no_difference(ctx, stated.order)
         m = an.m
         values = [derived.at_root_of_unity(m, j) for j in range(m)]
-        name = _mask_name(stated["order"])
+        name = _mask_name(stated.order)
         evidence = [f"{name}(1) = {values[0]}"] + [
             f"{name}(e^(2 pi i {j}/{m})) = {v} (exact, reduced modulo the cyclotomic polynomial "
             f"Phi_{v.order})" for j, v in enumerate(values) if j]
         info = {"at_one": str(values[0]), "at_roots": [str(v) for v in values[1:]]}
         wrong = []
-        if stated["at_one"] is not None and not matches(stated["at_one"], values[0].rational()):
+        if stated.at_one is not None and not matches(stated.at_one, values[0].rational()):
             wrong.append(f"{name}(1) = {values[0]}")
-        if stated["at_roots"] is not None:
+        if stated.at_roots is not None:
             for j, v in enumerate(values[1:], start=1):
                 r = v.rational()
-                if r is None or not matches(stated["at_roots"], r):
+                if r is None or not matches(stated.at_roots, r):
                     wrong.append(f"{name}(e^(2 pi i {j}/{m})) = {v}")
         if not wrong:
             return verified(info, evidence)
@@ -280,9 +321,9 @@ class SmoothingFactorsKind(Kind):
         exactly = reader.integer("exactly", required=False, minimum=0)
         if (at_least is None) == (exactly is None):
             bad(claim, "stated", "give exactly one of 'at_least' and 'exactly'")
-        return {"at_least": at_least, "exactly": exactly}
+        return FactorsStated(at_least, exactly)
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: FactorsStated):
         an = ctx.analysis()
         k = an.factors
         remainder = an.chain.blocked_remainder
@@ -290,7 +331,7 @@ class SmoothingFactorsKind(Kind):
         if remainder is not None:
             evidence.append(f"dividing once more leaves the remainder {remainder}")
         info = {"smoothing_factors": k}
-        ok = k >= stated["at_least"] if stated["at_least"] is not None else k == stated["exactly"]
+        ok = k >= stated.at_least if stated.at_least is not None else k == stated.exactly
         if ok:
             return verified(info, evidence)
         return refuted(info, evidence, f"the symbol has exactly {k} smoothing factor(s)")
@@ -302,9 +343,9 @@ class TypeKind(Kind):
     summary = "interpolating or approximating"
 
     def parse(self, reader, claim, scheme, paper):
-        return reader.string("type", choices={"interpolating", "approximating"})
+        return TypeStated(reader.string("type", choices={"interpolating", "approximating"}))
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: TypeStated):
         an = ctx.analysis()
         found = an.interpolating
         derived = "interpolating" if found else "approximating"
@@ -314,6 +355,6 @@ class TypeKind(Kind):
         else:
             evidence = ["no rule has a single coefficient equal to 1: no old point is kept"]
         info = {"type": derived}
-        if derived == stated:
+        if derived == stated.type:
             return verified(info, evidence)
         return refuted(info, evidence, f"the scheme is {derived}")

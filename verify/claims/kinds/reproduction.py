@@ -1,8 +1,22 @@
 """Claims about polynomial generation, reproduction and approximation order."""
 from __future__ import annotations
 
-from ..base import Kind, inconclusive, refuted, register, verified
+from dataclasses import dataclass
+
+from ..base import Kind, Stated, inconclusive, refuted, register, verified
 from ..verdict import Method, Result, Verdict
+
+
+@dataclass(frozen=True)
+class DegreeStated(Stated):
+    degree: int
+    relation: str = "at-least"       # 'at-least' | 'exactly'
+    sense: str | None = None         # 'step' | 'limit'; None: both readings, which must agree
+
+
+@dataclass(frozen=True)
+class OrderStated(Stated):
+    order: int                       # the approximation order
 
 
 def _conditions(an) -> list[str]:
@@ -34,9 +48,9 @@ class _DegreeKind(Kind):
         relation = reader.string("relation", required=False, default="at-least",
                                  choices={"at-least", "exactly"})
         sense = reader.string("sense", required=False, choices={"step", "limit"})
-        return {"degree": degree, "relation": relation, "sense": sense}
+        return DegreeStated(degree, relation, sense)
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: DegreeStated):
         an = ctx.analysis()
         step = getattr(an.reproduction, self.attribute)
         limit_report = an.regularity.approximation.limit
@@ -49,12 +63,12 @@ class _DegreeKind(Kind):
                             f"(Strang-Fix order {limit_report.strang_fix_order})"
                             + ("" if limit == step else ": more than one step, because the shifts "
                                "of the basic limit function are linearly dependent"))
-        d, exactly = stated["degree"], stated["relation"] == "exactly"
+        d, exactly = stated.degree, stated.relation == "exactly"
 
         def holds(value):
             return value == d if exactly else value >= d
         readings = {"step": step, "limit": limit}
-        sense = stated["sense"]
+        sense = stated.sense
         if sense is None and limit is not None and holds(step) != holds(limit):
             return Result(Verdict.UNCHECKABLE, Method.NONE, info, tuple(evidence + [
                 f"the two readings differ: one step {self.verb} degree {step}, the limit {limit}; "
@@ -91,9 +105,9 @@ class ApproximationOrderKind(Kind):
     summary = "approximation order = 1 + the degree the limit reproduces, for a convergent scheme"
 
     def parse(self, reader, claim, scheme, paper):
-        return {"order": reader.integer("order", minimum=0)}
+        return OrderStated(reader.integer("order", minimum=0))
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: OrderStated):
         an = ctx.analysis()
         ap = an.regularity.approximation
         evidence = _conditions(an) + list(ap.lines)
@@ -106,6 +120,6 @@ class ApproximationOrderKind(Kind):
         if ap.order is None:
             return inconclusive(info, evidence + ["convergence is not certified, so the approximation "
                                                   "order does not follow (raise the budget)"])
-        if ap.order == stated["order"]:
+        if ap.order == stated.order:
             return verified(info, evidence)
         return refuted(info, evidence, f"the approximation order is {ap.order}")

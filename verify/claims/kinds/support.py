@@ -1,15 +1,45 @@
 """Claims about supports and the parametrisation of a scheme's points."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import sympy
 
-from ..base import Kind, bad, discrepancy, fmt_interval, inconclusive, matches, rat, refuted, register, verified
+from ..base import Kind, Stated, bad, discrepancy, fmt_interval, inconclusive, matches, rat, refuted, register, verified
 
 K = sympy.Symbol("k", integer=True, nonnegative=True)
 INDEX = sympy.Symbol("i", integer=True)
 
 
 T = sympy.Symbol("t", positive=True)
+
+
+@dataclass(frozen=True)
+class IntervalStated(Stated):
+    lower: sympy.Expr                 # exact, or a printed decimal
+    upper: sympy.Expr
+    parametrisation: str = "natural"  # 'natural' | 'standard' (support claims)
+
+
+@dataclass(frozen=True)
+class SizeStated(Stated):
+    size: sympy.Expr
+
+
+@dataclass(frozen=True)
+class OffsetStated(Stated):
+    offset: sympy.Expr               # c_k as a formula in k
+    level_shift: int = 0             # the formula is for level k + level_shift
+
+
+@dataclass(frozen=True)
+class ShiftStated(Stated):
+    shift: sympy.Expr
+
+
+@dataclass(frozen=True)
+class ExpressionStated(Stated):
+    expression: sympy.Expr           # in k and S
 
 
 class Undecided(Exception):
@@ -68,9 +98,9 @@ class SupportKind(Kind):
         hi = reader.number("upper", rational=True)
         param = reader.string("parametrisation", required=False, default="natural",
                               choices={"natural", "standard"})
-        return {"lower": lo, "upper": hi, "parametrisation": param}
+        return IntervalStated(lo, hi, param)
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: IntervalStated):
         an = ctx.analysis()
         std = an.limit_support
         nat = an.shifted_limit_support
@@ -80,18 +110,18 @@ class SupportKind(Kind):
                     f"tau = a'(1)/{an.m} = {an.tau}; the natural parametrisation shifts by "
                     f"-tau/{an.m - 1} = {an.parameter_shift}: support {fmt_interval(*nat)}"]
         info = {"standard": fmt_interval(*std), "natural": fmt_interval(*nat), "tau": str(an.tau)}
-        target, other = (nat, std) if stated["parametrisation"] == "natural" else (std, nat)
-        ok = matches(stated["lower"], target[0]) and matches(stated["upper"], target[1])
+        target, other = (nat, std) if stated.parametrisation == "natural" else (std, nat)
+        ok = matches(stated.lower, target[0]) and matches(stated.upper, target[1])
         if ok:
             return verified(info, evidence)
-        other_ok = matches(stated["lower"], other[0]) and matches(stated["upper"], other[1])
+        other_ok = matches(stated.lower, other[0]) and matches(stated.upper, other[1])
         if other_ok:
             evidence.append("the stated interval is the support in the other parametrisation")
-        elif matches(stated["lower"], lo_a) and matches(stated["upper"], hi_a):
+        elif matches(stated.lower, lo_a) and matches(stated.upper, hi_a):
             evidence.append(f"the stated interval is the support of the mask, supp(a) = [{lo_a}, {hi_a}], "
                             "not that of the limit function")
         return refuted(info, evidence, f"the support is {fmt_interval(*target)} "
-                       f"({stated['parametrisation']} parametrisation)")
+                       f"({stated.parametrisation} parametrisation)")
 
 
 @register
@@ -100,15 +130,15 @@ class SupportSizeKind(Kind):
     summary = "length of the support of the basic limit function"
 
     def parse(self, reader, claim, scheme, paper):
-        return {"size": reader.number("size", rational=True)}
+        return SizeStated(reader.number("size", rational=True))
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: SizeStated):
         an = ctx.analysis()
         lo, hi = an.mask_support
         size = an.support_size
         evidence = [f"supp(a) = [{lo}, {hi}]; support size ({hi} - ({lo}))/{an.m - 1} = {size}"]
         info = {"size": str(size)}
-        if matches(stated["size"], size):
+        if matches(stated.size, size):
             return verified(info, evidence)
         return refuted(info, evidence, f"the support has size {size}")
 
@@ -119,13 +149,14 @@ class MaskSupportKind(Kind):
     summary = "first and last index of the nonzero mask coefficients (= supp(S delta))"
 
     def parse(self, reader, claim, scheme, paper):
-        return {"lower": reader.integer("lower"), "upper": reader.integer("upper")}
+        lower = reader.integer("lower")
+        return IntervalStated(lower, reader.integer("upper"))
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: IntervalStated):
         lo, hi = ctx.analysis().mask_support
         info = {"mask_support": f"[{lo}, {hi}]"}
         evidence = [f"the nonzero coefficients of a run from a_{lo} to a_{hi}"]
-        if (stated["lower"], stated["upper"]) == (lo, hi):
+        if (stated.lower, stated.upper) == (lo, hi):
             return verified(info, evidence)
         return refuted(info, evidence, f"supp(a) = [{lo}, {hi}]")
 
@@ -138,10 +169,11 @@ class LevelSupportKind(Kind):
 
     def parse(self, reader, claim, scheme, paper):
         syms = {"k": K}
-        return {"lower": reader.exact("lower", symbols=syms), "upper": reader.exact("upper", symbols=syms)}
+        lower = reader.exact("lower", symbols=syms)
+        return IntervalStated(lower, reader.exact("upper", symbols=syms))
 
     @undecided_is_inconclusive
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: IntervalStated):
         an = ctx.analysis()
         m = an.m
         lo, hi = an.mask_support
@@ -150,7 +182,7 @@ class LevelSupportKind(Kind):
         evidence = [f"supp(S^k delta) = supp(a) + {m} supp(S^(k-1) delta) gives "
                     f"[{sympy.simplify(derived[0])}, {sympy.simplify(derived[1])}]"]
         info = {"lower": str(sympy.simplify(derived[0])), "upper": str(sympy.simplify(derived[1]))}
-        if _same_in_k(stated["lower"], derived[0], m) and _same_in_k(stated["upper"], derived[1], m):
+        if _same_in_k(stated.lower, derived[0], m) and _same_in_k(stated.upper, derived[1], m):
             return verified(info, evidence)
         return refuted(info, evidence, f"supp(S^k delta) = [{info['lower']}, {info['upper']}]")
 
@@ -165,14 +197,14 @@ class ParametrisationKind(Kind):
         shift = reader.integer("level_shift", required=False, default=0, minimum=0)
         if shift > 64:               # m^-(k+s) with a huge s: sympy grinds on the number
             bad(claim, "stated.level_shift", "a level shift above 64 is not supported")
-        return {"offset": reader.exact("offset", symbols={"k": K}), "level_shift": shift}
+        return OffsetStated(reader.exact("offset", symbols={"k": K}), shift)
 
     @undecided_is_inconclusive
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: OffsetStated):
         an = ctx.analysis()
         m = an.m
         derived = closed_level_offset(an)
-        shift = stated["level_shift"]
+        shift = stated.level_shift
         evidence = [f"tau = a'(1)/{m} = {an.tau}; c_k = -tau (1 - {m}^-k)/{m - 1} = {sympy.simplify(derived)}"]
         # x^k is mapped to x^(k+1) by every rule: sum_t a_{j - m t} x^k_{i+t} = x^(k+1)_{m i + j}
         def x(level_offset, level, idx):
@@ -194,7 +226,7 @@ class ParametrisationKind(Kind):
                                            "parametrisation of this form")
         if shift:
             evidence.append(f"the stated formula is for level k + {shift}: compared with c_(k+{shift})")
-        if _same_in_k(stated["offset"], derived.subs(K, K + shift), m):
+        if _same_in_k(stated.offset, derived.subs(K, K + shift), m):
             return verified(info, evidence)
         return refuted(info, evidence, f"x_i^k = {info['offset']} + i/{m}^k")
 
@@ -205,15 +237,15 @@ class ParameterShiftKind(Kind):
     summary = "psi = phi(. + c): the shift between the standard and natural parametrisations"
 
     def parse(self, reader, claim, scheme, paper):
-        return {"shift": reader.exact("shift", rational=True)}
+        return ShiftStated(reader.exact("shift", rational=True))
 
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: ShiftStated):
         an = ctx.analysis()
         c = an.parameter_shift
         evidence = [f"x_i^k -> i/{an.m}^k + c with c = -tau/{an.m - 1} = {c} (tau = {an.tau}), "
                     "so psi(t) = phi(t + c)"]
         info = {"shift": str(c)}
-        if matches(stated["shift"], c):
+        if matches(stated.shift, c):
             return verified(info, evidence)
         return refuted(info, evidence, f"psi = phi(. + {c})")
 
@@ -225,10 +257,10 @@ class AttachedSupportKind(Kind):
     variables = ("k", "S")
 
     def parse(self, reader, claim, scheme, paper):
-        return {"expression": reader.exact("expression", symbols={"k": K, "S": sympy.Symbol("S")})}
+        return ExpressionStated(reader.exact("expression", symbols={"k": K, "S": sympy.Symbol("S")}))
 
     @undecided_is_inconclusive
-    def check(self, ctx, stated):
+    def check(self, ctx, stated: ExpressionStated):
         an = ctx.analysis()
         m = an.m
         S = sympy.Symbol("S")
@@ -237,7 +269,7 @@ class AttachedSupportKind(Kind):
         factor = (sympy.Integer(m) ** K - 1) / (m - 1)
         ends = {"lower": lo * factor, "upper": hi * factor}
         derived = {e: ck + v / sympy.Integer(m) ** K for e, v in ends.items()}
-        expr = stated["expression"]
+        expr = stated.expression
         evidence = [f"the values of S^k delta sit at c_k + i/{m}^k, c_k = {sympy.simplify(ck)}, i in supp(S^k delta)"]
         info = {e: str(sympy.simplify(v)) for e, v in derived.items()}
         bad_ends = [e for e in ends if not _same_in_k(expr.subs(S, ends[e]), derived[e], m)]
