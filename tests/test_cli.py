@@ -16,18 +16,14 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
+from helpers import paper_toml
 
 from verify.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
 
 # ----------------------------------------------------------------------------- helpers
-PAPER = '''\
-[paper]
-id = "tiny"
-title = "A tiny paper"
-source = "tiny.txt"
-'''
+PAPER = paper_toml("tiny", "A tiny paper", "tiny.txt")
 HAT = '["1/2", 1, "1/2"]'
 HAT_STATED = '{ coefficients = ["1/2", 1, "1/2"], lowest = -1 }'
 
@@ -415,6 +411,7 @@ FOUR_POINT = ["analyze", "--arity", "2", "--lowest", "-3", "--mask", "[-w, 0, 1/
               "--parameter", "w", "--interval", "(0, 1/8)"]
 
 
+@pytest.mark.slow          # a covering of the whole family: seconds
 def test_analyze_optimum_certifies_the_smoothest_four_point_scheme(capsys):
     rc = main(FOUR_POINT + ["--optimum", "1/16"])
     out = capsys.readouterr().out
@@ -435,6 +432,7 @@ def test_analyze_optimum_bad_input(capsys, extra, fragment):
     assert rc == 2 and fragment in err and len(err.strip().splitlines()) == 1
 
 
+@pytest.mark.slow          # a covering of the whole family: seconds
 def test_analyze_family_names_a_value_where_the_class_fails(capsys):
     rc = main(FOUR_POINT[:-1] + ["(0, 1/4)"])
     out = capsys.readouterr().out

@@ -6,36 +6,16 @@ import json
 import time
 
 import pytest
+from helpers import claim_toml, paper_toml, scheme_toml
 
 from verify.claims.base import KINDS
 from verify.cli import main
 from verify.core.limits import time_limits_supported
 
-PAPER = '''[paper]
-id = "tiny"
-title = "A tiny paper"
-source = "tiny.txt"
-
-[schemes.w13]
-arity = 2
-mask = { lowest = -3, coefficients = "[-13, 0, 45, 64, 45, 0, -13]/64" }
-
-[[claims]]
-id = "not-contractive"
-kind = "contractivity"
-scheme = "w13"
-location = "l"
-quote = "q"
-stated = { difference = 2, contractive = false }
-
-[[claims]]
-id = "type"
-kind = "type"
-scheme = "w13"
-location = "l"
-quote = "q"
-stated = { type = "interpolating" }
-'''
+PAPER = (paper_toml("tiny", "A tiny paper", "tiny.txt")
+         + scheme_toml("w13", mask="[-13, 0, 45, 64, 45, 0, -13]/64", lowest=-3)
+         + claim_toml("contractivity", "{ difference = 2, contractive = false }", "w13", cid="not-contractive")
+         + claim_toml("type", '{ type = "interpolating" }', "w13", cid="type"))
 
 
 def run(tmp_path, capsys, *argv):

@@ -6,6 +6,7 @@ from __future__ import annotations
 import dataclasses
 
 import pytest
+from helpers import paper_toml, scheme_toml, write_toml
 
 from verify.claims.dependencies import UNSETTLED, Dependency, check_graph, find_cycle, rests_on
 from verify.claims.verdict import Verdict
@@ -91,8 +92,7 @@ def test_find_cycle_names_the_cycle_from_its_first_claim_in_file_order():
         == ["c0", "c1", "c2"]
 
 
-HEAD = ('[paper]\nid = "p"\ntitle = "t"\nsource = "t.txt"\n[schemes.s]\narity = 2\n'
-        'mask = { lowest = -3, coefficients = "[-1, 0, 9, 16, 9, 0, -1]/16" }\n')
+HEAD = paper_toml("p", "t", "t.txt") + scheme_toml("s", mask="[-1, 0, 9, 16, 9, 0, -1]/16", lowest=-3)
 
 
 def claim(cid, deps=()):
@@ -102,9 +102,7 @@ def claim(cid, deps=()):
 
 
 def write(tmp_path, *claims):
-    path = tmp_path / "x.toml"
-    path.write_text(HEAD + "".join(claims))
-    return path
+    return write_toml(tmp_path, HEAD + "".join(claims), "x.toml")
 
 
 def test_a_cycle_is_an_input_error_naming_it(tmp_path, capsys):

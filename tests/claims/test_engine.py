@@ -8,6 +8,7 @@ from __future__ import annotations
 import time
 
 import pytest
+from helpers import claim_toml, paper_toml, scheme_toml, write_toml
 
 from verify.analysis.stationary import Budget
 from verify.claims.base import KINDS
@@ -16,39 +17,19 @@ from verify.core.errors import InputError
 from verify.core.limits import time_limits_supported
 from verify.core.loader import load_paper
 
-HEADER = """
-[paper]
-id = "t"
-title = "test"
-source = "none.txt"
-
-[schemes.dd4]
-arity = 2
-mask = { lowest = -3, coefficients = "[-1, 0, 9, 16, 9, 0, -1]/16" }
-
-[schemes.w13]
-arity = 2
-mask = { lowest = -3, coefficients = "[-13, 0, 45, 64, 45, 0, -13]/64" }
-
-[schemes.b5]
-arity = 2
-symbol = "(1 + z)^6/(32*z^3)"
-
-[schemes.t]
-arity = 3
-symbol = "(1 + z + z^2)^3/(9*z^3)"
-"""
+HEADER = (paper_toml()
+          + scheme_toml("dd4", mask="[-1, 0, 9, 16, 9, 0, -1]/16", lowest=-3)
+          + scheme_toml("w13", mask="[-13, 0, 45, 64, 45, 0, -13]/64", lowest=-3)
+          + scheme_toml("b5", symbol="(1 + z)^6/(32*z^3)")
+          + scheme_toml("t", 3, symbol="(1 + z + z^2)^3/(9*z^3)"))
 
 
 def claim(kind, stated, scheme="dd4", cid="c"):
-    return (f'\n[[claims]]\nid = "{cid}"\nkind = "{kind}"\nscheme = "{scheme}"\n'
-            f'location = "here"\nquote = "q"\nstated = {stated}\n')
+    return claim_toml(kind, stated, scheme, cid=cid)
 
 
 def paper(tmp_path, *claims):
-    path = tmp_path / "t.toml"
-    path.write_text(HEADER + "".join(claims))
-    return load_paper(path)
+    return load_paper(write_toml(tmp_path, HEADER + "".join(claims)))
 
 
 def results(tmp_path, *claims, **kw):
@@ -151,8 +132,7 @@ def test_size_caps_of_claim_fields_are_input_errors(tmp_path, kind, stated, sche
      "functions.B.degree", "above 15"),
 ])
 def test_scheme_size_caps_are_input_errors(tmp_path, text, field, fragment):
-    path = tmp_path / "s.toml"
-    path.write_text('[paper]\nid = "t"\ntitle = "t"\nsource = "t.txt"\n' + text)
+    path = write_toml(tmp_path, paper_toml() + text, "s.toml")
     with pytest.raises(InputError) as info:
         load_paper(path)
     message = str(info.value)

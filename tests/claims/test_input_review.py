@@ -2,31 +2,17 @@
 import flint
 import mpmath
 import pytest
-from helpers import audit_toml
+from helpers import audit_toml, claim_toml, paper_toml, scheme_toml
 
 from verify.analysis.holder import jsr_enclosure
 from verify.core.errors import InputError
 from verify.core.precision import working_precision
 from verify.core.scheme import trig_bspline_function
 
-HEADER = """
-[paper]
-id = "t"
-title = "test"
-source = "none.txt"
-
-[schemes.near]
-arity = 2
-mask = { lowest = -1, coefficients = "[1/3 + 1/10^18, 1, 2/3 - 1/10^18]" }
-
-[schemes.third]
-arity = 2
-mask = { lowest = -1, coefficients = "[1/3, 1, 2/3]" }
-
-[schemes.dd4]
-arity = 2
-mask = { lowest = -3, coefficients = "[-1, 0, 9, 16, 9, 0, -1]/16" }
-"""
+HEADER = (paper_toml()
+          + scheme_toml("near", mask="[1/3 + 1/10^18, 1, 2/3 - 1/10^18]", lowest=-1)
+          + scheme_toml("third", mask="[1/3, 1, 2/3]", lowest=-1)
+          + scheme_toml("dd4", mask="[-1, 0, 9, 16, 9, 0, -1]/16", lowest=-3))
 
 
 def run(tmp_path, text):
@@ -34,7 +20,6 @@ def run(tmp_path, text):
 
 
 def claim(kind, stated, scheme=None, cid="c"):
-    from helpers import claim_toml
     return claim_toml(kind, stated, scheme, cid=cid)
 
 
@@ -98,40 +83,25 @@ def test_a_trig_bspline_point_is_not_rounded():
     ("bspline-basis", '{ degree = 1, polynomials = { "0" = "w + 7", "00" = "1 - w", "1" = "w" } }', None, "write 0"),
     ("norm", "{ difference = 1, steps = 100000000000, relation = \"< 1\" }", "dd4", "2\\^22"),
     ("norm", "{ difference = 1, sums = [] }", "dd4", "at least"),
-    ("optimal-parameter", None, None, None),
     ("lagrange-system", '{ n = [1, 1], points = ["1/4", "3/4"] }', "dd4", "once"),
     ("comparison", '{ support = "smaller", peers = [{ scheme = "third" }, { scheme = "third" }] }', "dd4", "twice"),
 ])
 def test_silently_accepted_inputs_are_errors(tmp_path, kind, stated, scheme, match):
-    if stated is None:
-        pytest.skip("covered in test_range_claims (compare_with needs a family)")
+    # (optimal-parameter's compare_with needs a family: tests/claims/test_range_claims.py)
     with pytest.raises(InputError, match=match):
         run(tmp_path, claim(kind, stated, scheme))
 
 
-NEAR = """
 # (1/2) S_2 of t12 is t/z + (1 - 2t) + t z, t = 10^-12: T_0 has the eigenvalue 1 - 2t, and
-# ||(1/2) S_2|| = 1 - 2t, so rho = 1 - 2t exactly and the exponent is 1 - log_2(1 - 2t) > 1
-[schemes.t12]
-arity = 2
-symbol = "(1+z)^2/2*(1 + (z - 2 + 1/z)/10^12)"
-
+# ||(1/2) S_2|| = 1 - 2t, so rho = 1 - 2t exactly and the exponent is 1 - log_2(1 - 2t) > 1.
 # ||((1/2) S_3)^2|| of sh0 is 999999999999/10^12 < 1 (by exact arithmetic), so rho < 1 and the
-# exponent exceeds 2, and v^k changes with k
-[schemes.sh0]
-arity = 2
-symbol = "(1+z)^3/4*(-(1 - 1/10^12)/(2*z) + (1 - 1/10^12) + (1 + 1/10^12)/2*z)"
-
-# the hat function dilated by 3: phi = hat(x/3)/3 has exponent 1, but data off 3Z never mix
-[schemes.dil3]
-arity = 2
-symbol = "(1+z^3)^2/(2*z^3)"
-
-# the B-spline of degree 30: exactly C^29, exponent 30
-[schemes.b30]
-arity = 2
-symbol = "(1+z)^31/(2^30*z^15)"
-"""
+# exponent exceeds 2, and v^k changes with k.  dil3: the hat function dilated by 3: phi =
+# hat(x/3)/3 has exponent 1, but data off 3Z never mix.  b30: the B-spline of degree 30:
+# exactly C^29, exponent 30.
+NEAR = (scheme_toml("t12", symbol="(1+z)^2/2*(1 + (z - 2 + 1/z)/10^12)")
+        + scheme_toml("sh0", symbol="(1+z)^3/4*(-(1 - 1/10^12)/(2*z) + (1 - 1/10^12) + (1 + 1/10^12)/2*z)")
+        + scheme_toml("dil3", symbol="(1+z^3)^2/(2*z^3)")
+        + scheme_toml("b30", symbol="(1+z)^31/(2^30*z^15)"))
 
 
 def test_exponents_next_to_simple_values_are_not_rounded_to_them(tmp_path):

@@ -1,22 +1,13 @@
 """Declared interpretations and several readings of one sentence (issue 19)."""
 import pytest
-from helpers import audit_toml
+from helpers import audit_toml, paper_toml, scheme_toml
 
 from verify.claims.engine import prepare
 from verify.cli import main
 from verify.core.errors import InputError
 from verify.core.loader import load_paper
 
-HEADER = """
-[paper]
-id = "t"
-title = "test"
-source = "none.txt"
-
-[schemes.dd4]
-arity = 2
-mask = { lowest = -3, coefficients = "[-1, 0, 9, 16, 9, 0, -1]/16" }
-"""
+HEADER = paper_toml() + scheme_toml("dd4", mask="[-1, 0, 9, 16, 9, 0, -1]/16", lowest=-3)
 
 # DD4: mask support [-3, 3], basic limit function support [-3, 3] of size 6
 TWO_READINGS = HEADER + """

@@ -171,6 +171,7 @@ def mutated_file(draw):
     return text.encode("utf-8")
 
 
+@pytest.mark.slow              # 60 whole scheme files loaded and prepared: seconds
 @examples(60)
 @given(data=mutated_file())
 def test_mutated_scheme_files_give_only_input_errors(workdir, data):

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import pytest
 import sympy
+from helpers import claim_toml, paper_toml, scheme_toml
 
 from verify.cli import main
 from verify.core import loader
@@ -129,7 +130,7 @@ def test_deep_nesting_beyond_the_length_limit_is_a_clean_error(text):
 
 
 # ----------------------------------------------------------------------------- whole files
-PAPER = '[paper]\nid = "h"\ntitle = "hostile"\nsource = "h.txt"\n'
+PAPER = paper_toml("h", "hostile", "h.txt")
 
 
 def mask_file(coefficient: str) -> str:
@@ -138,9 +139,7 @@ def mask_file(coefficient: str) -> str:
 
 
 def claim_file(stated: str, kind: str = "support-size") -> str:
-    return (PAPER + '\n[schemes.s]\narity = 2\nsymbol = "(1 + z)^2/(2*z)"\n'
-            f'\n[[claims]]\nid = "c"\nkind = "{kind}"\nscheme = "s"\nlocation = "l"\n'
-            f'quote = "q"\nstated = {stated}\n')
+    return PAPER + scheme_toml("s", symbol="(1 + z)^2/(2*z)") + claim_toml(kind, stated, "s")
 
 
 def toml_string(text: str) -> str:
