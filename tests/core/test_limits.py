@@ -61,3 +61,24 @@ def test_nested_limits_restore_the_outer_one():
             with time_limit(0.1):
                 spin(30)
     assert info.value.seconds == 0.1
+
+
+@pytest.mark.skipif(not time_limits_supported(), reason="POSIX time limits")
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")
+def test_a_limit_whose_first_alarm_is_swallowed_still_stops_the_body():
+    """Python ignores an exception raised in a finaliser: the alarm must come again."""
+    import gc
+    import time
+
+    class Swallows:                   # a finaliser that runs while the alarm is due
+        def __del__(self):
+            time.sleep(0.15)
+
+    start = time.monotonic()
+    with pytest.raises(TimeLimitExceeded):
+        with time_limit(0.1):
+            Swallows()
+            gc.collect()
+            while time.monotonic() - start < 5:
+                pass
+    assert time.monotonic() - start < 2

@@ -42,6 +42,11 @@ def time_limit(seconds: float | None):
 
     Nested limits work: the inner one is armed for its body, and on exit the outer alarm
     is re-armed with the time it has left (at once if that has run out).
+
+    The alarm repeats (every ``seconds``, at most every second) until the body ends: a
+    signal handler that raises inside a finaliser (``__del__``, a weakref callback run by the
+    garbage collector) has its exception ignored by Python, and a one-shot alarm lost that
+    way would let the body run on unlimited (seen: a 14 s load under a 0.3 s limit).
     """
     if not seconds or seconds <= 0 or math.isinf(seconds) or not time_limits_supported():
         yield
@@ -55,7 +60,7 @@ def time_limit(seconds: float | None):
 
     start = time.monotonic()
     previous_handler = signal.signal(signal.SIGALRM, on_alarm)
-    previous_delay, _ = signal.setitimer(signal.ITIMER_REAL, seconds)
+    previous_delay, previous_interval = signal.setitimer(signal.ITIMER_REAL, seconds, min(seconds, 1.0))
     try:
         yield
     finally:
@@ -64,4 +69,4 @@ def time_limit(seconds: float | None):
         signal.signal(signal.SIGALRM, previous_handler)
         if previous_delay > 0:
             left = previous_delay - (time.monotonic() - start)
-            signal.setitimer(signal.ITIMER_REAL, max(left, 1e-3))
+            signal.setitimer(signal.ITIMER_REAL, max(left, 1e-3), previous_interval)

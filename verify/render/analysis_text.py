@@ -105,8 +105,10 @@ def _regularity_lines(an: StationaryAnalysis) -> list[str]:
         out.append("Smoothness: convergence not certified")
     if an.sum_rules and an.factors:
         ex = reg.exponent
-        out.append("Hoelder exponent: " + (f"{ex.exact_form} = " if ex.exact_form is not None else "")
-                   + interval_text(ex.lower, ex.upper))
+        value = (f"{ex.exact_form} = " if ex.exact_form is not None else "") + interval_text(ex.lower, ex.upper)
+        # as the holder-exponent kind says: without convergence the limits have no exponent
+        out.append(f"Hoelder exponent: {value}" if reg.convergence.holds is not False else
+                   f"Hoelder exponent: none (the scheme does not converge; the basic limit function's is {value})")
     return out
 
 

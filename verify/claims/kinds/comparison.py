@@ -6,7 +6,7 @@ from dataclasses import dataclass
 import sympy
 
 from ...core.reader import ValueReader, exact_value
-from ..base import Kind, Stated, bad, fmt, inconclusive, matches, refuted, register, verified
+from ..base import Kind, Stated, bad, discrepancy, fmt, inconclusive, matches, refuted, register, verified
 
 Peer = tuple[str, tuple]         # (scheme key, ((parameter, value), ...)), from _peer_list
 
@@ -150,7 +150,8 @@ class SupportComparisonKind(Kind):
         holds = (own.support_size < peer.support_size if stated.relation == "smaller"
                  else own.support_size > peer.support_size)
         if not holds:
-            wrong.append(f"size {own.support_size} is not {stated.relation} than {peer.support_size}")
-        if wrong:
-            return refuted(info, evidence + wrong, "; ".join(wrong))
+            failed = f"size {own.support_size} is not {stated.relation} than {peer.support_size}"
+            return refuted(info, evidence + wrong + [failed], "; ".join(wrong + [failed]))
+        if wrong:       # the comparison holds; only the peer's stated support is off
+            return discrepancy(info, evidence + wrong, "; ".join(wrong))
         return verified(info, evidence)

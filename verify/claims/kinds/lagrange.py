@@ -253,4 +253,7 @@ class LagrangeSystemKind(Kind):
                                f"with {other} in place of {printed} the systems give masks reproducing "
                                "degree 2n+1" + (", and for the scheme's n its mask"
                                                 if stated.scheme_n is not None else ""))
+        if ok:      # every system's solution reproduces 2n+1; for the scheme's n it is another mask
+            return refuted(info, evidence, f"the solution for n = {stated.scheme_n} reproduces degree "
+                           f"{2 * stated.scheme_n + 1} but is not the scheme's mask: {mismatch}")
         return refuted(info, evidence, "the solutions do not reproduce degree 2n+1")
