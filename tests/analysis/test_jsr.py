@@ -61,7 +61,7 @@ def test_precision_is_scoped_and_roots_are_tight():
 
 
 def test_transition_matrices_over_q_t_evaluate_to_those_of_the_member():
-    from verify.analysis.jsr import _product
+    from verify.analysis.jsr import word_product
     from verify.core.laurent import Laurent
     t = flint.fmpq_poly([0, 1])
     fam = Laurent.from_dict({-3: -t, -1: t + flint.fmpq(1, 2), 0: 1, 1: t + flint.fmpq(1, 2), 3: -t})
@@ -71,4 +71,4 @@ def test_transition_matrices_over_q_t_evaluate_to_those_of_the_member():
         family = transition_matrices(b, 2)
         assert [mat.at(value) for mat in family] == member
         word = (0, 1, 1)
-        assert _product(family, word).at(value) == _product(member, word)
+        assert word_product(family, word).at(value) == word_product(member, word)

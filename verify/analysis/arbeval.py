@@ -11,14 +11,12 @@ True
 """
 from __future__ import annotations
 
-from typing import cast
-
 import flint
 import sympy
 
 from ..core.precision import exact_ball
 
-__all__ = ["arb_value", "arb_from_sympy", "max_enclosure", "complex_roots", "exact_binary", "NotEvaluable"]
+__all__ = ["arb_value", "arb_from_sympy", "exact_binary", "NotEvaluable"]
 
 
 class NotEvaluable(ValueError):
@@ -96,31 +94,6 @@ def arb_from_sympy(e) -> flint.arb:
     return arb_value(e, {})
 
 
-def max_enclosure(balls: list[flint.arb]) -> flint.arb:
-    """A ball containing max(x_i) for x_i in the given balls: [max lower, max upper].
-
-    >>> max_enclosure([flint.arb(1), flint.arb("2 +/- 0.5"), flint.arb(-3)]).contains(2.5)
-    True
-    >>> max_enclosure([])
-    0
-    """
-    if not balls:
-        return flint.arb(0)
-    lo, hi = balls[0].lower(), balls[0].upper()
-    for b in balls[1:]:          # endpoints are exact points, so comparisons are decided
-        lo = b.lower() if b.lower() > lo else lo
-        hi = b.upper() if b.upper() > hi else hi
-    return lo.union(hi)
-
-
-def complex_roots(poly: flint.fmpz_poly) -> list[tuple[flint.acb, int]]:
-    """The certified complex roots of an integer polynomial with their multiplicities.
-    (python-flint's stub types the result as list[acb]; it is a list of (root, multiplicity).)
-
-    >>> [(r.real.mid(), mult) for r, mult in complex_roots(flint.fmpz_poly([-1, 0, 1])) if r.real > 0]
-    [(1.00000000000000, 1)]
-    """
-    return cast("list[tuple[flint.acb, int]]", poly.complex_roots())
 
 
 def exact_binary(x) -> flint.fmpq:

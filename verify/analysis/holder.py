@@ -31,14 +31,14 @@ The JSR is enclosed rigorously:
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import Callable, cast
+from typing import Callable
 
 import flint
 import sympy
 
 from ..core.laurent import Laurent, to_fmpq
-from ..core.precision import exact_ball, interval_text, working_precision
-from .jsr import _product, jsr_lower_bound, transition_matrices
+from ..core.precision import complex_roots, exact_ball, interval_text, working_precision
+from .jsr import jsr_lower_bound, transition_matrices, word_product
 from .norms import iterated_norm
 from .polytope import all_words, polytope_bound, rational_near
 from .symbol import factor_chain, submask_sums
@@ -113,8 +113,8 @@ def _eigen_closed_form(t: flint.fmpq_mat, ball: flint.arb) -> sympy.Expr | None:
     for f, _ in t.charpoly().numer().factor()[1]:
         if f.degree() <= 2:
             moduli.extend(_root_moduli(f))
-        else:     # python-flint's stub says list[acb]; the roots come as (root, multiplicity)
-            roots = cast("list[tuple[flint.acb, int]]", f.complex_roots())
+        else:
+            roots = complex_roots(f)
             others.extend(abs(r) for r, _ in roots)
     for i, (value, cand) in enumerate(moduli):
         if not ball.overlaps(cand):
@@ -227,7 +227,7 @@ def jsr_enclosure(mats: list[flint.fmpq_mat], max_word_length: int = 6, max_dept
         lb = jsr_lower_bound(mats, max_word_length, prec, stop_above_one=False)
         word = lb.word
         lower = lb.ball
-        best_product = _product(mats, word)
+        best_product = word_product(mats, word)
         lower_form = _eigen_closed_form(best_product, lb.radius.ball)
         if lower_form is not None and len(word) > 1:
             lower_form = lower_form ** sympy.Rational(1, len(word))
@@ -236,7 +236,7 @@ def jsr_enclosure(mats: list[flint.fmpq_mat], max_word_length: int = 6, max_dept
         rho_w = lower_form ** len(word) if lower_form is not None else None
         if rho_w is not None and rho_w.is_Rational:
             lam = flint.fmpq(int(rho_w.p), int(rho_w.q))
-            if all(_inf_norm(_product(mats_b, w)) <= lam for w in all_words(len(mats), len(word))):
+            if all(_inf_norm(word_product(mats_b, w)) <= lam for w in all_words(len(mats), len(word))):
                 return JSREnclosure(lower, lower, word, lower_form, lower_form, len(mats) ** len(word), True)
         r, is_exact = polytope_bound(mats, word, lower, lower_form, max_programs=max_programs)
         if r is not None:

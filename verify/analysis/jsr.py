@@ -27,16 +27,15 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
-from typing import cast
 
 import flint
 
 from ..core.laurent import Laurent
-from ..core.precision import working_precision
+from ..core.precision import complex_roots, max_enclosure, working_precision
 from .symbol import check_arity
 
-__all__ = ["transition_matrices", "window_size", "SpectralRadius", "spectral_radius",
-           "JSRLowerBound", "jsr_lower_bound"]
+__all__ = ["transition_matrices", "window_size", "word_product", "canonical_cycles", "SpectralRadius",
+           "spectral_radius", "JSRLowerBound", "jsr_lower_bound"]
 
 
 def window_size(lo: int, hi: int, m: int) -> tuple[int, int]:
@@ -82,30 +81,13 @@ class SpectralRadius:
         return None
 
 
-def _max_enclosure(balls: list[flint.arb]) -> flint.arb:
-    """A ball containing max(x_i) for x_i in the given balls: [max lower, max upper]."""
-    if not balls:
-        return flint.arb(0)
-    lo, hi = balls[0].lower(), balls[0].upper()
-    for b in balls[1:]:          # endpoints are exact points, so comparisons are decided
-        lo = b.lower() if b.lower() > lo else lo
-        hi = b.upper() if b.upper() > hi else hi
-    return lo.union(hi)
-
-
-def complex_roots(p) -> list[tuple[flint.acb, int]]:
-    """The roots of an fmpq_poly / fmpz_poly with their multiplicities (python-flint 0.9's
-    stubs declare list[acb]; the call returns (root, multiplicity) pairs)."""
-    return cast(list[tuple[flint.acb, int]], p.complex_roots())
-
-
 def spectral_radius(t: flint.fmpq_mat, prec: int = 128) -> SpectralRadius:
     """Certified enclosure of the spectral radius of an exact rational matrix."""
     with working_precision(prec):
         charpoly = t.charpoly()
         numer = charpoly.numer()
         moduli = [abs(r) for r, _ in complex_roots(charpoly)]
-        radius = _max_enclosure(moduli)
+        radius = max_enclosure(moduli)
         exactly_one = False
         if radius.overlaps(flint.arb(1)):
             # Unimodular eigenvalues of a rational matrix at the top: decide exactly.
@@ -141,7 +123,7 @@ class JSRLowerBound:
         return self.radius.compare_one() == 1
 
 
-def _product(mats, word):
+def word_product(mats, word):
     """T_{w_L} ... T_{w_1} for the word w = (w_1, ..., w_L), over either ring."""
     result = mats[word[0]]
     for e in word[1:]:
@@ -149,7 +131,7 @@ def _product(mats, word):
     return result
 
 
-def _canonical_cycles(m: int, length: int):
+def canonical_cycles(m: int, length: int):
     """Words up to cyclic rotation (rotations have equal spectral radius)."""
     seen = set()
     for word in itertools.product(range(m), repeat=length):
@@ -173,9 +155,9 @@ def jsr_lower_bound(mats: list[flint.fmpq_mat], max_length: int = 6,
     tried = 0
     with working_precision(prec):       # the roots rho^(1/|w|) too, not only the eigenvalues
         for length in range(1, max_length + 1):
-            for word in _canonical_cycles(m, length):
+            for word in canonical_cycles(m, length):
                 tried += 1
-                rad = spectral_radius(_product(mats, word), prec)
+                rad = spectral_radius(word_product(mats, word), prec)
                 ball = rad.ball ** (flint.arb(1) / length) if length > 1 else rad.ball
                 if best is None or ball.lower() > best.ball.upper():
                     best = JSRLowerBound(word, rad, ball, tried, max_length)

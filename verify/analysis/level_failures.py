@@ -15,8 +15,8 @@ from fractions import Fraction
 import flint
 import sympy
 
-from ..core.precision import exact_ball, working_precision
-from .arbeval import complex_roots, exact_binary
+from ..core.precision import complex_roots, exact_ball, working_precision
+from .arbeval import exact_binary
 from .exacttext import (
     domain_text,
     exact_text,

@@ -29,10 +29,10 @@ import flint
 
 from ..core.laurent import Laurent, to_fmpq
 from ..core.polyt import QtMatrix
-from ..core.precision import working_precision
+from ..core.precision import complex_roots, working_precision
 from .families import _strip_end_roots, sign_on, spread, sturm_count
 from .holder import HolderExponent, holder_exponent
-from .jsr import _product, complex_roots, jsr_lower_bound, transition_matrices
+from .jsr import jsr_lower_bound, transition_matrices, word_product
 from .symbol import factor_chain, interpolating_residue
 
 __all__ = ["OptimalityCovering", "generic_factors", "special_points", "cover_optimality", "exponent_at",
@@ -131,7 +131,7 @@ def _thresholds(product_at_middle: flint.fmpq_mat, r: flint.fmpq, sign: int) -> 
 
 def _word_certifies(mats: list[QtMatrix], word, r: flint.fmpq, lo, hi, check_lo: bool, check_hi: bool):
     """+1 / -1: T_w(t) has an eigenvalue >= r / <= -r for every t in the piece; else None."""
-    product = _product(mats, word)
+    product = word_product(mats, word)
     d = len(product)
     try:
         middle = _at([product], (lo + hi) / 2)[0]

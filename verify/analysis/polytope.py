@@ -29,7 +29,7 @@ import flint
 import sympy
 
 from ..core.laurent import to_fmpq
-from .jsr import _canonical_cycles, _product, spectral_radius
+from .jsr import canonical_cycles, spectral_radius, word_product
 from .linprog import min_l1_combination, pivot_columns
 
 __all__ = ["invariant_polytope", "polytope_bound", "all_words", "rational_near",
@@ -156,7 +156,7 @@ def invariant_polytope(mats: list[flint.fmpq_mat], words: Sequence[Word], r,
         return False
     vertices: list[list[flint.fmpq]] = []
     for word in words:        # every spectrum-maximising candidate contributes its eigenvector
-        product = _product(mats, word)
+        product = word_product(mats, word)
         v = _leading_vector(product, _signed_rational_eigenvalue(product, lam) if lam is not None else None)
         if v is None or all(c == 0 for c in v):
             return False
@@ -195,10 +195,10 @@ def _tied_words(mats: list[flint.fmpq_mat], word: Word, rho_ball: flint.arb,
     """Words (up to rotation) whose rho^(1/len) cannot be told apart from the best one."""
     words = [word]
     for length in range(1, max_length + 1):
-        for w in _canonical_cycles(len(mats), length):
+        for w in canonical_cycles(len(mats), length):
             if w == word:
                 continue
-            ball = spectral_radius(_product(mats, w)).ball
+            ball = spectral_radius(word_product(mats, w)).ball
             ball = ball if length == 1 else ball ** (flint.arb(1) / length)
             if ball.overlaps(rho_ball) and not any(_is_power(w, u) for u in words):
                 words.append(w)
@@ -226,7 +226,7 @@ def polytope_bound(mats: list[flint.fmpq_mat], word: Word, rho_ball: flint.arb,
         # JSR(S)^p = JSR(S^p): on the set of products of length p the best word is one matrix
         p = len(word)
         all_p = list(all_words(len(mats), p))
-        mats_p = [_product(mats, w) for w in all_p]
+        mats_p = [word_product(mats, w) for w in all_p]
         starts: list[Word] = [(all_p.index(w),) for w in words if len(w) == p]
         if invariant_polytope(mats_p, starts, lam, lam, max_programs=max_programs):
             return rho_form, True

@@ -21,8 +21,8 @@ import flint
 import sympy
 
 from ..core.expr import as_sympy
-from ..core.precision import exact_ball, working_precision
-from .arbeval import arb_from_sympy, complex_roots, exact_binary
+from ..core.precision import complex_roots, exact_ball, working_precision
+from .arbeval import arb_from_sympy, exact_binary
 from .ratfun import MAX_PREC, RatFun, Undecided, unit_power
 
 if TYPE_CHECKING:

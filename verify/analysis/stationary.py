@@ -20,10 +20,14 @@ from .jsr import JSRLowerBound, jsr_lower_bound, transition_matrices
 from .norms import ContractivityResult, IteratedNorm, contractivity_search, iterated_norm
 from .reproduction import ReproductionReport, reproduction_report
 from .support import (
+    attached_ends_in_k,
     level_offset,
+    level_offset_in_k,
+    level_support_in_k,
     limit_support,
     mask_support,
     parameter_shift,
+    rules_off_the_parametrisation,
     shifted_limit_support,
     support_size,
     tau,
@@ -243,6 +247,22 @@ class StationaryAnalysis:
 
     def level_offset(self, k: int):
         return level_offset(self.a, self.m, k)
+
+    # the same as formulas in the level k (sympy, in analysis.identities.LEVEL)
+    @cached_property
+    def level_support_in_k(self):
+        return level_support_in_k(self.a, self.m)
+
+    @cached_property
+    def level_offset_in_k(self):
+        return level_offset_in_k(self.a, self.m)
+
+    @cached_property
+    def attached_ends_in_k(self):
+        return attached_ends_in_k(self.a, self.m)
+
+    def rules_off_the_parametrisation(self, offset) -> list[int]:
+        return rules_off_the_parametrisation(self.a, self.m, offset)
 
     # Hoelder regularity -----------------------------------------------------------
     @cached_property

@@ -18,12 +18,17 @@
 from __future__ import annotations
 
 import flint
+import sympy
 
 from ..core.laurent import Laurent
+from .identities import LEVEL, same_in_k
 from .symbol import check_arity
 
+INDEX = sympy.Symbol("i", integer=True)
+
 __all__ = ["mask_support", "limit_support", "tau", "parameter_shift", "shifted_limit_support",
-           "support_size", "level_support", "level_offset"]
+           "support_size", "level_support", "level_offset", "level_support_in_k", "level_offset_in_k",
+           "attached_ends_in_k", "rules_off_the_parametrisation", "INDEX"]
 
 
 def mask_support(a: Laurent) -> tuple[int, int]:
@@ -72,3 +77,42 @@ def level_support(a: Laurent, m: int, k: int) -> tuple[int, int]:
     lo, hi = mask_support(a)
     factor = (m ** k - 1) // (m - 1)
     return lo * factor, hi * factor
+
+
+def _q(x) -> sympy.Rational:
+    return sympy.Rational(int(x.p), int(x.q))
+
+
+def level_support_in_k(a: Laurent, m: int) -> tuple[sympy.Expr, sympy.Expr]:
+    """supp(S^k delta) as formulas in the level k (the closed recursion above)."""
+    lo, hi = mask_support(a)
+    factor = (sympy.Integer(m) ** LEVEL - 1) / (m - 1)
+    return lo * factor, hi * factor
+
+
+def level_offset_in_k(a: Laurent, m: int) -> sympy.Expr:
+    """c_k = -tau (1 - m^-k)/(m - 1) as a formula in the level k."""
+    return _q(parameter_shift(a, m)) * (1 - sympy.Integer(m) ** (-LEVEL))
+
+
+def attached_ends_in_k(a: Laurent, m: int) -> tuple[sympy.Expr, sympy.Expr]:
+    """The parameter values c_k + i/m^k attached to the ends i of supp(S^k delta)."""
+    ck = level_offset_in_k(a, m)
+    lo, hi = level_support_in_k(a, m)
+    return ck + lo / sympy.Integer(m) ** LEVEL, ck + hi / sympy.Integer(m) ** LEVEL
+
+
+def rules_off_the_parametrisation(a: Laurent, m: int, offset: sympy.Expr) -> list[int]:
+    """The rules j that do not map x^k_i = offset(k) + i/m^k to x^(k+1) (each checked as an
+    identity in i and k: sum_t a_{j - m t} x^k_{i+t} = x^(k+1)_{m i + j})."""
+    def x(level_offset, level, idx):
+        return level_offset + idx / sympy.Integer(m) ** level
+
+    failing = []
+    for j in range(m):
+        lhs = sum(_q(c) * x(offset, LEVEL, INDEX + (j - idx) // m)
+                  for idx, c in a.terms().items() if (j - idx) % m == 0)
+        rhs = x(offset.subs(LEVEL, LEVEL + 1), LEVEL + 1, m * INDEX + j)
+        if not same_in_k(lhs, rhs, m):
+            failing.append(j)
+    return failing

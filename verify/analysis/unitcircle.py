@@ -19,11 +19,11 @@ the cyclotomic factors, found by python-flint's factorisation.  Used by
 from __future__ import annotations
 
 from math import gcd
-from typing import cast
 
 import flint
 
 from ..core.laurent import Laurent
+from ..core.precision import complex_roots
 
 __all__ = ["unit_circle_root_count", "cyclotomic_factors", "primitive_part", "poly_text"]
 
@@ -145,8 +145,7 @@ def _angles(h: flint.fmpq_poly, count: int) -> str:
     flint.ctx.prec = 64
     try:
         shown = []
-        # python-flint's stub says list[acb]; the roots come as (root, multiplicity)
-        roots = cast("list[tuple[flint.acb, int]]", primitive_part(h).complex_roots())
+        roots = complex_roots(primitive_part(h))
         for root, _mult in roots:
             if root.imag.contains(0) and abs(root.real).upper() < 2:
                 shown.append(str((root.real / 2).acos()))

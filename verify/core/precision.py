@@ -19,10 +19,11 @@ from __future__ import annotations
 
 from contextlib import contextmanager
 from fractions import Fraction
+from typing import cast
 
 import flint
 
-__all__ = ["working_precision", "exact_ball", "decimal_bounds", "interval_text"]
+__all__ = ["working_precision", "exact_ball", "decimal_bounds", "interval_text", "max_enclosure", "complex_roots"]
 
 
 @contextmanager
@@ -89,3 +90,30 @@ def interval_text(lower: flint.arb, upper: flint.arb | None, digits: int = 12) -
     if upper is None:
         return f"[{lo}, oo)"
     return f"[{lo}, {decimal_bounds(upper, digits)[1]}]"
+
+
+def max_enclosure(balls: list[flint.arb]) -> flint.arb:
+    """A ball containing max(x_i) for x_i in the given balls: [max lower, max upper].
+
+    >>> max_enclosure([flint.arb(1), flint.arb("2 +/- 0.5"), flint.arb(-3)]).contains(2.5)
+    True
+    >>> max_enclosure([])
+    0
+    """
+    if not balls:
+        return flint.arb(0)
+    lo, hi = balls[0].lower(), balls[0].upper()
+    for b in balls[1:]:          # endpoints are exact points, so comparisons are decided
+        lo = b.lower() if b.lower() > lo else lo
+        hi = b.upper() if b.upper() > hi else hi
+    return lo.union(hi)
+
+
+def complex_roots(poly) -> list[tuple[flint.acb, int]]:
+    """The certified complex roots of an integer or rational polynomial with their multiplicities.
+    (python-flint's stub types the result as list[acb]; it is a list of (root, multiplicity).)
+
+    >>> [(r.real.mid(), mult) for r, mult in complex_roots(flint.fmpz_poly([-1, 0, 1])) if r.real > 0]
+    [(1.00000000000000, 1)]
+    """
+    return cast("list[tuple[flint.acb, int]]", poly.complex_roots())

@@ -12,8 +12,7 @@ from dataclasses import dataclass
 import flint
 import sympy
 
-from ...analysis.arbeval import complex_roots, max_enclosure
-from ...core.precision import working_precision
+from ...core.precision import complex_roots, max_enclosure, working_precision
 from ..base import Kind, Stated, bad, inconclusive, refuted, register, verified
 from ..verdict import Method
 

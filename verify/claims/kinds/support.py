@@ -5,13 +5,10 @@ from dataclasses import dataclass
 
 import sympy
 
+from ...analysis.identities import LEVEL, UndecidedIdentity, same_in_k
 from ..base import Kind, Stated, bad, discrepancy, fmt_interval, inconclusive, matches, rat, refuted, register, verified
 
-K = sympy.Symbol("k", integer=True, nonnegative=True)
-INDEX = sympy.Symbol("i", integer=True)
-
-
-T = sympy.Symbol("t", positive=True)
+K = LEVEL
 
 
 @dataclass(frozen=True)
@@ -42,50 +39,13 @@ class ExpressionStated(Stated):
     expression: sympy.Expr           # in k and S
 
 
-class Undecided(Exception):
-    """An identity in k that the engine can neither prove nor disprove."""
-
-
-def _in_powers_of(expr, m: int):
-    """Rewrite m^(a k + b) (a an integer) as t^a m^b with t = m^k."""
-    def swap(e):
-        exponent = sympy.expand(e.exp)
-        a, b = exponent.coeff(K, 1), exponent.coeff(K, 0)
-        if a.is_Integer and sympy.expand(a * K + b - exponent) == 0:
-            return T ** a * sympy.Integer(m) ** b
-        return e
-    return expr.replace(lambda e: e.is_Pow and e.base == m and e.exp.has(K), swap)
-
-
-def _same_in_k(stated, derived, m: int) -> bool:
-    """Equality of two formulas in the level k, decided exactly.
-
-    After rewriting powers of m both sides are rational functions of t = m^k, and their
-    difference is zero iff its numerator cancels.  A difference of another form is
-    evaluated at k = 0..12: a nonzero value disproves the identity; agreement everywhere
-    proves nothing, so it raises Undecided.
-    """
-    diff = _in_powers_of(sympy.expand(stated - derived), m)
-    if not diff.has(K):
-        return sympy.cancel(sympy.together(diff)) == 0
-    for k in range(13):
-        if sympy.simplify(diff.subs({K: k, T: sympy.Integer(m) ** k})) != 0:
-            return False
-    raise Undecided(f"cannot decide the identity {stated} = {derived} for all k")
-
-
 def undecided_is_inconclusive(check):
     def wrapper(self, ctx, stated):
         try:
             return check(self, ctx, stated)
-        except Undecided as err:
+        except UndecidedIdentity as err:
             return inconclusive({}, [str(err)])
     return wrapper
-
-
-def closed_level_offset(an):
-    """c_k = -tau (1 - m^-k)/(m - 1) as a sympy expression in k."""
-    return rat(an.parameter_shift) * (1 - sympy.Integer(an.m) ** (-K))
 
 
 @register
@@ -176,13 +136,11 @@ class LevelSupportKind(Kind):
     def check(self, ctx, stated: IntervalStated):
         an = ctx.analysis()
         m = an.m
-        lo, hi = an.mask_support
-        factor = (sympy.Integer(m) ** K - 1) / (m - 1)
-        derived = (lo * factor, hi * factor)
+        derived = an.level_support_in_k
         evidence = [f"supp(S^k delta) = supp(a) + {m} supp(S^(k-1) delta) gives "
                     f"[{sympy.simplify(derived[0])}, {sympy.simplify(derived[1])}]"]
         info = {"lower": str(sympy.simplify(derived[0])), "upper": str(sympy.simplify(derived[1]))}
-        if _same_in_k(stated.lower, derived[0], m) and _same_in_k(stated.upper, derived[1], m):
+        if same_in_k(stated.lower, derived[0], m) and same_in_k(stated.upper, derived[1], m):
             return verified(info, evidence)
         return refuted(info, evidence, f"supp(S^k delta) = [{info['lower']}, {info['upper']}]")
 
@@ -203,21 +161,12 @@ class ParametrisationKind(Kind):
     def check(self, ctx, stated: OffsetStated):
         an = ctx.analysis()
         m = an.m
-        derived = closed_level_offset(an)
+        derived = an.level_offset_in_k
         shift = stated.level_shift
         evidence = [f"tau = a'(1)/{m} = {an.tau}; c_k = -tau (1 - {m}^-k)/{m - 1} = {sympy.simplify(derived)}"]
-        # x^k is mapped to x^(k+1) by every rule: sum_t a_{j - m t} x^k_{i+t} = x^(k+1)_{m i + j}
-        def x(level_offset, level, idx):
-            return level_offset + idx / sympy.Integer(m) ** level
-
-        rules_ok = True
-        for j in range(m):
-            lhs = sum(rat(c) * x(derived, K, INDEX + (j - idx) // m)
-                      for idx, c in an.a.terms().items() if (j - idx) % m == 0)
-            rhs = x(derived.subs(K, K + 1), K + 1, m * INDEX + j)
-            if not _same_in_k(lhs, rhs, m):
-                rules_ok = False
-                evidence.append(f"rule {j} does not map x^k to x^(k+1)")
+        failing = an.rules_off_the_parametrisation(derived)
+        evidence += [f"rule {j} does not map x^k to x^(k+1)" for j in failing]
+        rules_ok = not failing
         if rules_ok:
             evidence.append("each of the rules maps x^k to x^(k+1) (symbolic identity in i and k)")
         info = {"offset": str(sympy.simplify(derived)), "tau": str(an.tau)}
@@ -226,7 +175,7 @@ class ParametrisationKind(Kind):
                                            "parametrisation of this form")
         if shift:
             evidence.append(f"the stated formula is for level k + {shift}: compared with c_(k+{shift})")
-        if _same_in_k(stated.offset, derived.subs(K, K + shift), m):
+        if same_in_k(stated.offset, derived.subs(K, K + shift), m):
             return verified(info, evidence)
         return refuted(info, evidence, f"x_i^k = {info['offset']} + i/{m}^k")
 
@@ -264,21 +213,20 @@ class AttachedSupportKind(Kind):
         an = ctx.analysis()
         m = an.m
         S = sympy.Symbol("S")
-        ck = closed_level_offset(an)
+        ck = an.level_offset_in_k
         lo, hi = an.mask_support
-        factor = (sympy.Integer(m) ** K - 1) / (m - 1)
-        ends = {"lower": lo * factor, "upper": hi * factor}
-        derived = {e: ck + v / sympy.Integer(m) ** K for e, v in ends.items()}
+        ends = dict(zip(("lower", "upper"), an.level_support_in_k))
+        derived = dict(zip(("lower", "upper"), an.attached_ends_in_k))
         expr = stated.expression
         evidence = [f"the values of S^k delta sit at c_k + i/{m}^k, c_k = {sympy.simplify(ck)}, i in supp(S^k delta)"]
         info = {e: str(sympy.simplify(v)) for e, v in derived.items()}
-        bad_ends = [e for e in ends if not _same_in_k(expr.subs(S, ends[e]), derived[e], m)]
+        bad_ends = [e for e in ends if not same_in_k(expr.subs(S, ends[e]), derived[e], m)]
         if not bad_ends:
             return verified(info, evidence)
         evidence.append(f"with S = the endpoints of supp(S^k delta) the stated formula gives "
                         f"[{sympy.simplify(expr.subs(S, ends['lower']))}, "
                         f"{sympy.simplify(expr.subs(S, ends['upper']))}]")
-        with_mask = all(_same_in_k(expr.subs(S, v), derived[e], m)
+        with_mask = all(same_in_k(expr.subs(S, v), derived[e], m)
                         for e, v in (("lower", lo), ("upper", hi)))
         limits_ok = all(sympy.limit(expr.subs(S, ends[e]), K, sympy.oo) == rat(x)
                         for e, x in zip(("lower", "upper"), an.shifted_limit_support))
