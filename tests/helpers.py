@@ -100,12 +100,31 @@ def scheme_toml(key: str, arity: int = 2, *, mask=None, lowest: int | None = Non
 
 
 def level_scheme_toml(key: str, arity: int, rules, weights: dict | None = None, domain: str | None = "(0, pi)",
-                      parameter: str = "alpha", level: str = "k", parameters: dict | None = None) -> str:
-    """A non-stationary (level-dependent) scheme: rules as for scheme_toml, named weights in
-    the parameter and the level; one parameter with the given domain unless parameters says
-    otherwise ({} for none)."""
+                      parameter: str = "alpha", level: str = "k", parameters: dict | None = None, *,
+                      symbol: str | None = None, functions: dict | None = None) -> str:
+    """A non-stationary (level-dependent) scheme: rules as for scheme_toml (or a symbol in z,
+    the parameter and the level), named weights in the parameter and the level; one parameter
+    with the given domain unless parameters says otherwise ({} for none); functions maps a name
+    to the fields of its [schemes.KEY.functions.NAME] table (e.g. kind = "trig-bspline").
+
+    >>> print(level_scheme_toml("s", 2, [], {"w": "1/4^k"}, symbol="(1 + z)^2/(2*z) + w"), end="")
+    <BLANKLINE>
+    [schemes.s]
+    arity = 2
+    level = "k"
+    symbol = "(1 + z)^2/(2*z) + w"
+    [schemes.s.parameters.alpha]
+    domain = "(0, pi)"
+    [schemes.s.weights]
+    w = "1/4^k"
+    """
     params = {parameter: domain} if parameters is None else parameters
-    text = f'\n[schemes.{key}]\narity = {arity}\nlevel = "{level}"\n' + _parameters_toml(key, params)
+    text = f'\n[schemes.{key}]\narity = {arity}\nlevel = "{level}"\n'
+    if symbol is not None:
+        text += f"symbol = {_toml_value(symbol)}\n"
+    text += _parameters_toml(key, params)
+    for name, fields in (functions or {}).items():
+        text += f"[schemes.{key}.functions.{name}]\n" + "".join(f"{f} = {_toml_value(v)}\n" for f, v in fields.items())
     if weights:
         text += f"[schemes.{key}.weights]\n" + "".join(f"{n} = {_toml_value(v)}\n" for n, v in weights.items())
     return text + _rules_toml(key, rules)
@@ -170,6 +189,42 @@ def assert_input_error(tmp_path, text: str, field: str, match: str | None = None
         assert re.search(match, err.message), err.message
     return err
 
+
+
+def bad_input_tests(kind: str, header: str, scheme: str | None, cases, cli, argnames: str = "stated, field, match"):
+    """The two bad-input tests of a kind's test file, for the module to bind to the names
+    test_bad_input_names_file_claim_and_field and test_bad_input_exits_2_from_the_cli:
+
+    - each case (stated, field, match) is a claim of the kind about scheme, after header, that
+      is an input error naming the file, the claim c0 and the field (assert_input_error); with
+      argnames "stated, scheme, field, match" a case names its scheme, with "stated, scheme,
+      extra, field, match" also an extra line of the claim (at = ..., domain = ...);
+    - cli = (stated, fragment, ...): `check` on that claim exits 2 and its stderr holds every
+      fragment."""
+    import pytest
+
+    def names(tmp_path, stated, field, match, scheme=scheme, extra=""):
+        assert_input_error(tmp_path, header + claims_toml((kind, stated, scheme, extra)), field, match)
+
+    if argnames == "stated, field, match":
+        def test_names(tmp_path, stated, field, match):
+            names(tmp_path, stated, field, match)
+    elif argnames == "stated, scheme, field, match":
+        def test_names(tmp_path, stated, scheme, field, match):
+            names(tmp_path, stated, field, match, scheme)
+    else:
+        assert argnames == "stated, scheme, extra, field, match", argnames
+
+        def test_names(tmp_path, stated, scheme, extra, field, match):
+            names(tmp_path, stated, field, match, scheme, extra)
+
+    def test_cli(tmp_path, capsys):
+        status, err = cli_check(tmp_path, header + claims_toml((kind, cli[0], scheme)), capsys)
+        assert status == 2, err
+        for fragment in cli[1:]:
+            assert fragment in err, err
+
+    return pytest.mark.parametrize(argnames, cases)(test_names), test_cli
 
 # ----------------------------------------------------------------------------- level-dependent schemes
 # Shared by the tests of the level-* kinds (tests/claims/kinds/) and test_determinism.py, with

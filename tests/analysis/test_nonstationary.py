@@ -4,6 +4,7 @@ from pathlib import Path
 import mpmath
 import pytest
 import sympy
+from helpers import level_scheme_toml, paper_toml
 
 from verify.analysis.nonstationary import H, LevelAnalysis
 from verify.core.loader import load_paper
@@ -102,51 +103,17 @@ from verify.core.scheme import Domain  # noqa: E402
 
 PI = sympy.pi
 
-LEVEL_SCHEMES = """
-[paper]
-id = "levels"
-title = "level-dependent test schemes"
-source = "none.txt"
-
-# binary, 4-point-like; w has a pole where 1 - 2 cos(alpha/2^k) = 0, i.e. alpha/2^k = pi/3
-[schemes.b4]
-arity = 2
-level = "k"
-[schemes.b4.parameters.alpha]
-domain = "(0, pi)"
-[schemes.b4.weights]
-w = "1/16 + sin(alpha/2^k)^2/(1 - 2*cos(alpha/2^k))"
-v = "9/16 + sin(alpha/2^k)^2/(1 - 2*cos(alpha/2^k))"
-[[schemes.b4.rules]]
-residue = 0
-offsets = [0]
-weights = [1]
-[[schemes.b4.rules]]
-residue = 1
-offsets = [-1, 0, 1, 2]
-weights = ["-w", "v", "v", "-w"]
-
-# ternary exponential B-spline of order 2 (reproduces cos, sin); no pole for alpha < 2 pi
-[schemes.e3]
-arity = 3
-level = "k"
-[schemes.e3.parameters.alpha]
-domain = "(0, pi)"
-[schemes.e3.weights]
-c = "cos(alpha/3^(k+1))"
-[[schemes.e3.rules]]
-residue = 0
-offsets = [0]
-weights = ["3*(4*c^2 - 1)/(1 + 2*c)^2"]
-[[schemes.e3.rules]]
-residue = 1
-offsets = [0, 1]
-weights = ["6*c/(1 + 2*c)^2", "3/(1 + 2*c)^2"]
-[[schemes.e3.rules]]
-residue = 2
-offsets = [0, 1]
-weights = ["3/(1 + 2*c)^2", "6*c/(1 + 2*c)^2"]
-"""
+LEVEL_SCHEMES = (
+    paper_toml("levels", "level-dependent test schemes")
+    # binary, 4-point-like; w has a pole where 1 - 2 cos(alpha/2^k) = 0, i.e. alpha/2^k = pi/3
+    + level_scheme_toml("b4", 2, [(0, [0], [1]), (1, [-1, 0, 1, 2], ["-w", "v", "v", "-w"])],
+                        {"w": "1/16 + sin(alpha/2^k)^2/(1 - 2*cos(alpha/2^k))",
+                         "v": "9/16 + sin(alpha/2^k)^2/(1 - 2*cos(alpha/2^k))"})
+    # ternary exponential B-spline of order 2 (reproduces cos, sin); no pole for alpha < 2 pi
+    + level_scheme_toml("e3", 3, [(0, [0], ["3*(4*c^2 - 1)/(1 + 2*c)^2"]),
+                                  (1, [0, 1], ["6*c/(1 + 2*c)^2", "3/(1 + 2*c)^2"]),
+                                  (2, [0, 1], ["3/(1 + 2*c)^2", "6*c/(1 + 2*c)^2"])],
+                        {"c": "cos(alpha/3^(k+1))"}))
 
 
 @pytest.fixture(scope="module")
@@ -372,30 +339,14 @@ def test_difference_masks_of_the_four_point_like_scheme(level_schemes):
 # ---------------------------------------------------------------- second review: exact output
 from verify.analysis.exacttext import domain_text, exact_text  # noqa: E402
 
-REVIEW_SCHEMES = """
-[paper]
-id = "review"
-title = "second review"
-source = "none.txt"
-
-# the 4-point rules with W = 1/16 + sin(h)^2 and a fifth weight sin(2h) - 2 sin(h) cos(h),
-# which is 0 for every h (double angle): p_(2i+1) gets it from p_(i+3), i.e. a_(-5)
-[schemes.f]
-arity = 2
-level = "k"
-[schemes.f.parameters.alpha]
-domain = "(0, pi/2)"
-[schemes.f.weights]
-w = "1/16 + sin(alpha/2^k)^2"
-[[schemes.f.rules]]
-residue = 0
-offsets = [0]
-weights = [1]
-[[schemes.f.rules]]
-residue = 1
-offsets = [-1, 0, 1, 2, 3]
-weights = ["-w", "1/2 + w", "1/2 + w", "-w", "sin(2*alpha/2^k) - 2*sin(alpha/2^k)*cos(alpha/2^k)"]
-"""
+REVIEW_SCHEMES = (
+    paper_toml("review", "second review")
+    # the 4-point rules with W = 1/16 + sin(h)^2 and a fifth weight sin(2h) - 2 sin(h) cos(h),
+    # which is 0 for every h (double angle): p_(2i+1) gets it from p_(i+3), i.e. a_(-5)
+    + level_scheme_toml("f", 2, [(0, [0], [1]),
+                                 (1, [-1, 0, 1, 2, 3], ["-w", "1/2 + w", "1/2 + w", "-w",
+                                                        "sin(2*alpha/2^k) - 2*sin(alpha/2^k)*cos(alpha/2^k)"])],
+                        {"w": "1/16 + sin(alpha/2^k)^2"}, "(0, pi/2)"))
 
 
 @pytest.fixture(scope="module")

@@ -1,59 +1,24 @@
 """Verdicts of each claim kind on schemes whose properties are textbook facts."""
-import textwrap
-
 import pytest
 import sympy
+from helpers import audit_toml, claim_toml, paper_toml, scheme_toml
 
-from verify.claims.engine import audit
-from verify.core.loader import load_paper
+# the 4-point family p_2i+1 = -w p_(i-1) + (1/2 + w)(p_i + p_(i+1)) - w p_(i+2), p_2i = p_i
+FAM_RULES = [(0, [0], [1]), (1, [-1, 0, 1, 2], ["-w", "1/2 + w", "1/2 + w", "-w"])]
 
-HEADER = """
-[paper]
-id = "t"
-title = "test"
-source = "none.txt"
-
-[schemes.dd4]
-arity = 2
-mask = { lowest = -3, coefficients = "[-1, 0, 9, 16, 9, 0, -1]/16" }
-
-[schemes.chaikin]
-arity = 2
-symbol = "(1 + z)^3/(4*z^2)"
-
-[schemes.fam]
-arity = 2
-[schemes.fam.parameters.w]
-domain = "(0, 1/8)"
-[[schemes.fam.rules]]
-residue = 0
-offsets = [0]
-weights = [1]
-[[schemes.fam.rules]]
-residue = 1
-offsets = [-1, 0, 1, 2]
-weights = ["-w", "1/2 + w", "1/2 + w", "-w"]
-"""
+HEADER = (paper_toml()
+          + scheme_toml("dd4", mask="[-1, 0, 9, 16, 9, 0, -1]/16", lowest=-3)
+          + scheme_toml("chaikin", symbol="(1 + z)^3/(4*z^2)")
+          + scheme_toml("fam", parameters={"w": "(0, 1/8)"}, rules=FAM_RULES))
 
 
 def verdict(tmp_path, claim: str):
-    path = tmp_path / "t.toml"
-    path.write_text(HEADER + textwrap.dedent(claim))
-    (outcome,) = audit(load_paper(path)).outcomes
-    return outcome.result
+    (result,) = audit_toml(tmp_path, HEADER + claim)
+    return result
 
 
 def claim(kind, stated, scheme="dd4", extra=""):
-    return f"""
-[[claims]]
-id = "c"
-kind = "{kind}"
-scheme = "{scheme}"
-location = "here"
-quote = "q"
-stated = {stated}
-{extra}
-"""
+    return claim_toml(kind, stated, scheme, extra)
 
 
 @pytest.mark.parametrize("kind, stated, scheme, expected", [
@@ -176,22 +141,13 @@ def test_verified_needs_a_rigorous_method():
         Result(Verdict.VERIFIED, Method.NUMERICAL)
 
 
-DIVERGENT = """
-[schemes.grow]
-arity = 2
-symbol = "3*(1 + z)^4/(16*z^2)"
-
-[schemes.big]
-arity = 2
-symbol = "(1 + z)^40/(2^39*z^20)"
-"""
+DIVERGENT = (scheme_toml("grow", symbol="3*(1 + z)^4/(16*z^2)")
+             + scheme_toml("big", symbol="(1 + z)^40/(2^39*z^20)"))
 
 
 def verdict_extra(tmp_path, schemes, claim_text):
-    path = tmp_path / "t.toml"
-    path.write_text(HEADER + schemes + textwrap.dedent(claim_text))
-    (outcome,) = audit(load_paper(path)).outcomes
-    return outcome.result
+    (result,) = audit_toml(tmp_path, HEADER + schemes + claim_text)
+    return result
 
 
 @pytest.mark.parametrize("kind, stated, expected", [
@@ -263,7 +219,7 @@ def test_optimal_parameter_outside_its_range_is_a_claim_error(tmp_path):
 
 def test_false_range_claim_is_refuted_at_a_certified_counterexample(tmp_path):
     """The 4-point scheme is C^1 exactly for 0 < w < 0.19273 (Hechler, Moessner, Reif 2009)."""
-    wide = HEADER[HEADER.index("[schemes.fam]"):].replace("fam", "fam4").replace('domain = "(0, 1/8)"\n', "")
+    wide = scheme_toml("fam4", parameters={"w": None}, rules=FAM_RULES)      # fam without its domain
     r = verdict_extra(tmp_path, wide, claim("smoothness", "{ class = 1 }", "fam4", 'domain = { w = "(0, 1/4)" }'))
     assert r.verdict.value == "refuted" and r.method.value == "certified-interval"
     w = sympy.Rational(r.derived["counterexample"].split("=")[1])

@@ -1,46 +1,14 @@
 """Verdicts of the level-* kinds on binary and ternary level-dependent schemes whose facts are
 checked by hand in the comments (exact trigonometric values, the set of h = alpha/m^k)."""
-import textwrap
-
 import pytest
 import sympy
-
-from verify.claims.engine import audit
-from verify.core.errors import InputError
-from verify.core.loader import load_paper
-
-
-def level_scheme(key, domain, weights, rules, arity=2):
-    """One level-dependent scheme table (level k, one parameter alpha with the domain): weights
-    are TOML lines 'name = "expression"', rules [(residue, offsets, weights)]."""
-    out = f"""
-[schemes.{key}]
-arity = {arity}
-level = "k"
-[schemes.{key}.parameters.alpha]
-domain = "{domain}"
-[schemes.{key}.weights]
-{weights}
-"""
-    for residue, offsets, ws in rules:
-        out += f"""
-[[schemes.{key}.rules]]
-residue = {residue}
-offsets = {offsets}
-weights = [{", ".join(f'"{x}"' for x in ws)}]
-"""
-    return out
-
-
-def paper(pid="t", title="test"):
-    return f'\n[paper]\nid = "{pid}"\ntitle = "{title}"\nsource = "none.txt"\n'
-
+from helpers import audit_toml, claim_toml, claims_toml, input_error, level_scheme_toml, paper_toml
 
 # binary, 4-point-like: w = 1/16 + s, v = 9/16 + s, s = sin(h)^2/(1 - 2 cos h), h = alpha/2^k.
 # s -> 0 like -h^2, so the limit mask is the 4-point scheme [-1, 0, 9, 16, 9, 0, -1]/16.
 # 1 - 2 cos h = 0 at h = pi/3: the weights have a pole at alpha = pi/3, k = 0.
-B4_WEIGHTS = ('w = "1/16 + sin(alpha/2^k)^2/(1 - 2*cos(alpha/2^k))"\n'
-              'v = "9/16 + sin(alpha/2^k)^2/(1 - 2*cos(alpha/2^k))"')
+B4_WEIGHTS = {"w": "1/16 + sin(alpha/2^k)^2/(1 - 2*cos(alpha/2^k))",
+              "v": "9/16 + sin(alpha/2^k)^2/(1 - 2*cos(alpha/2^k))"}
 B4_RULES = [(0, [0], ["1"]), (1, [-1, 0, 1, 2], ["-w", "v", "v", "-w"])]
 # ternary exponential B-spline of order 2 with c = cos(alpha/3^(k+1)): a^k(z) =
 # 3 (1 + 2c z + (4c^2 - 1) z^2 + 2c z^3 + z^4)/((1 + 2c)^2 z^2); its limit (c = 1) is the
@@ -54,31 +22,20 @@ E3_RULES = [(0, [0], ["3*(4*c^2 - 1)/(1 + 2*c)^2"]), (1, [0, 1], ["6*c/(1 + 2*c)
 
 
 def e3(domain="(0, pi)", key="e3", c="cos(alpha/3^(k+1))"):
-    return level_scheme(key, domain, f'c = "{c}"', E3_RULES, arity=3)
+    return level_scheme_toml(key, 3, E3_RULES, {"c": c}, domain)
 
 
-HEADER = (paper() + level_scheme("b4", "(0, pi]", B4_WEIGHTS, B4_RULES) + e3()
+HEADER = (paper_toml() + level_scheme_toml("b4", 2, B4_RULES, B4_WEIGHTS, "(0, pi]") + e3()
           + e3(key="e3p", c="cos(alpha/3^k)"))
 
 
 def claim(kind, stated, scheme, extra=""):
-    return f"""
-[[claims]]
-id = "c"
-kind = "{kind}"
-scheme = "{scheme}"
-location = "here"
-quote = "q"
-stated = {stated}
-{extra}
-"""
+    return claim_toml(kind, stated, scheme, extra)
 
 
 def result(tmp_path, text):
-    path = tmp_path / "t.toml"
-    path.write_text(HEADER + textwrap.dedent(text))
-    (outcome,) = audit(load_paper(path)).outcomes
-    return outcome.result
+    (r,) = audit_toml(tmp_path, HEADER + text)
+    return r
 
 
 def relation(tmp_path, lhs, rel, rhs, scheme, extra):
@@ -218,13 +175,10 @@ def test_limit_with_rate_needs_a_finite_expression(tmp_path):
 
 
 def test_quotient_must_be_a_laurent_polynomial(tmp_path):
-    path = tmp_path / "t.toml"
-    path.write_text(HEADER + claim("level-symbol", '{ quotient = "1/(1 + z)" }', "b4",
-                                   'domain = { alpha = "(0, pi/4)" }'))
-    with pytest.raises(InputError) as err:
-        audit(load_paper(path))
-    assert err.value.where.field == "stated.quotient"
-    assert "Laurent polynomial" in err.value.message
+    err = input_error(tmp_path, HEADER + claim("level-symbol", '{ quotient = "1/(1 + z)" }', "b4",
+                                                'domain = { alpha = "(0, pi/4)" }'))
+    assert err.where.field == "stated.quotient"
+    assert "Laurent polynomial" in err.message
 
 
 
@@ -233,30 +187,17 @@ def test_quotient_must_be_a_laurent_polynomial(tmp_path):
 # p_2i = p_i, p_2i+1 = -W p_(i-1) + (1/2 + W)(p_i + p_(i+1)) - W p_(i+2); symbol
 # a(z) = 1 + (1/2 + W)(z + 1/z) - W (z^3 + 1/z^3), which has the factor (1 + z)^2 for every W
 # (a(-1) = 0 = a'(-1)), and (1 + z)^4 exactly when W = 1/16 (a''(-1) = 16 W - 1).
-def four_point(w, domain, claims, extra_weights=""):
-    return rules_scheme(domain, f'w = "{w}"', FOUR_POINT_RULES, extra_weights=extra_weights) + claims
+def four_point(w, domain, claims):
+    return rules_scheme(domain, {"w": w}, FOUR_POINT_RULES) + claims
 
 
 def claims(*items):
-    out = []
-    for n, (kind, stated, extra) in enumerate(items):
-        out.append(f"""
-[[claims]]
-id = "c{n}"
-kind = "{kind}"
-scheme = "s"
-location = "here"
-quote = "q"
-stated = {stated}
-{extra}
-""")
-    return "".join(out)
+    """[[claims]] tables c0, c1, ... about the scheme s, each given as (kind, stated, extra)."""
+    return claims_toml(*((kind, stated, "s", extra) for kind, stated, extra in items))
 
 
 def results(tmp_path, text):
-    path = tmp_path / "r.toml"
-    path.write_text(text)
-    return [o.result for o in audit(load_paper(path)).outcomes]
+    return audit_toml(tmp_path, text)
 
 
 def test_mixed_statement_in_a_narrow_irrational_domain_is_not_refuted(tmp_path):
@@ -270,27 +211,8 @@ def test_mixed_statement_in_a_narrow_irrational_domain_is_not_refuted(tmp_path):
 def test_undecided_identity_is_not_a_refutation(tmp_path):
     # w = sin h + cos h = sqrt(2) sin(h + pi/4) exactly; = sin h + sqrt(1 - sin^2 h) where
     # cos h > 0, i.e. on all of (0, pi/2), but that one is not a rational function of t
-    a, b = results(tmp_path, """
-[paper]
-id = "r"
-title = "review"
-source = "none.txt"
-[schemes.s]
-arity = 2
-level = "k"
-[schemes.s.parameters.alpha]
-domain = "(0, pi/2)"
-[schemes.s.weights]
-w = "sin(alpha/2^k) + cos(alpha/2^k)"
-[[schemes.s.rules]]
-residue = 0
-offsets = [0]
-weights = ["w"]
-[[schemes.s.rules]]
-residue = 1
-offsets = [0, 1]
-weights = ["1/2", "1/2"]
-""" + claims(
+    half = [(0, [0], ["w"]), (1, [0, 1], ["1/2", "1/2"])]
+    a, b = results(tmp_path, rules_scheme("(0, pi/2)", {"w": "sin(alpha/2^k) + cos(alpha/2^k)"}, half) + claims(
         ("level-symbol", '{ quotient = "z^-1/2 + sqrt(2)*sin(alpha/2^k + pi/4) + z/2" }', ""),
         ("level-symbol", '{ quotient = "z^-1/2 + sin(alpha/2^k) + sqrt(1 - sin(alpha/2^k)^2) + z/2" }', "")))
     assert a.verdict.value == "verified", a.evidence
@@ -395,25 +317,8 @@ def test_weights_without_a_limit_do_not_crash(tmp_path):
 def test_factor_correction_says_where_it_fails(tmp_path):
     # residue 0: the one weight cot h; residue 1: 1/2 + 1/2 = 1.  cot h = 1 at h = pi/4 only,
     # so 1 + z divides a^0(z) at alpha = pi/4 and nowhere else at level 0
-    (r,) = results(tmp_path, """
-[paper]
-id = "r"
-title = "review"
-source = "none.txt"
-[schemes.s]
-arity = 2
-level = "k"
-[schemes.s.parameters.alpha]
-domain = "(0, pi/2)"
-[[schemes.s.rules]]
-residue = 0
-offsets = [0]
-weights = ["cot(alpha/2^k)"]
-[[schemes.s.rules]]
-residue = 1
-offsets = [0, 1]
-weights = ["1/2", "1/2"]
-""" + claims(("level-factor", "{ divides = true }", "")))
+    cot = [(0, [0], ["cot(alpha/2^k)"]), (1, [0, 1], ["1/2", "1/2"])]
+    (r,) = results(tmp_path, rules_scheme("(0, pi/2)", None, cot) + claims(("level-factor", "{ divides = true }", "")))
     assert r.verdict.value == "refuted"
     assert "for any level" not in r.correction
     alpha, k = r.derived["counterexample"]["alpha"], r.derived["counterexample"]["k"]
@@ -427,49 +332,22 @@ def test_level_series_summary_says_what_is_summed():
     assert "|of_k|" in KINDS["level-series"].summary and "f_k - L" not in KINDS["level-series"].summary
 
 
-@pytest.mark.parametrize("parameters", ["", """
-[schemes.s.parameters.alpha]
-domain = "(0, pi/2)"
-[schemes.s.parameters.beta]
-domain = "(0, 1)"
-"""])
+@pytest.mark.parametrize("parameters", [{}, {"alpha": "(0, pi/2)", "beta": "(0, 1)"}], ids=["none", "two"])
 def test_level_schemes_need_exactly_one_parameter(tmp_path, parameters):
-    path = tmp_path / "p.toml"
-    path.write_text(f"""
-[paper]
-id = "p"
-title = "t"
-source = "none.txt"
-[schemes.s]
-arity = 2
-level = "k"
-{parameters}
-[schemes.s.weights]
-w = "1/16 + 1/4^k"
-[[schemes.s.rules]]
-residue = 0
-offsets = [0]
-weights = [1]
-[[schemes.s.rules]]
-residue = 1
-offsets = [-1, 0, 1, 2]
-weights = ["-w", "1/2 + w", "1/2 + w", "-w"]
-""" + claims(("level-relation", '{ lhs = "w", relation = ">", rhs = "0" }', "")))
-    with pytest.raises(InputError) as err:
-        audit(load_paper(path))
-    assert err.value.where.file.endswith("p.toml") and err.value.where.scheme == "s"
-    assert "exactly one parameter" in err.value.message
+    rules = [(0, [0], [1]), (1, [-1, 0, 1, 2], ["-w", "1/2 + w", "1/2 + w", "-w"])]
+    text = (paper_toml("p", "t") + level_scheme_toml("s", 2, rules, {"w": "1/16 + 1/4^k"}, parameters=parameters)
+            + claims(("level-relation", '{ lhs = "w", relation = ">", rhs = "0" }', "")))
+    err = input_error(tmp_path, text, "p.toml")
+    assert err.where.file.endswith("p.toml") and err.where.scheme == "s"
+    assert "exactly one parameter" in err.message
 
 
 def test_support_from_the_end_weights(tmp_path):
     # e3 with c = cos(alpha/3^(k+1)); at alpha = 3 pi/2, k = 0: c = cos(pi/2) = 0, so the interior
     # weights a_(+-1)^0 = 6c/(1 + 2c)^2 vanish, the end weights a_(+-2)^0 = 3/(1 + 2c)^2 = 3 do not
-    text = paper() + e3("(0, 7*pi/4)")
-    path = tmp_path / "s.toml"
-    path.write_text(text + claim("nonstationary-support", "{ lower = -1, upper = 1 }", "e3",
-                                 'at = { alpha = "3*pi/2" }'))
-    (outcome,) = audit(load_paper(path)).outcomes
-    assert outcome.result.verdict.value == "verified", outcome.result.evidence
+    (r,) = audit_toml(tmp_path, paper_toml() + e3("(0, 7*pi/4)") + claim(
+        "nonstationary-support", "{ lower = -1, upper = 1 }", "e3", 'at = { alpha = "3*pi/2" }'))
+    assert r.verdict.value == "verified", r.evidence
     # W = cos(h)/16 vanishes at alpha = pi/2, k = 0: the end weights a_(+-3)^0 = -W are 0 there,
     # the level-0 mask is shorter and the support is strictly inside [-3, 3]
     (r,) = results(tmp_path, four_point("cos(alpha/2^k)/16", "(0, pi/2]", claims(
@@ -478,9 +356,9 @@ def test_support_from_the_end_weights(tmp_path):
 
 
 # ---------------------------------------------------------------- second review regressions
-def rules_scheme(domain, weights, rules, arity=2, extra_weights=""):
-    """A paper with one scheme s: a weight w (and extra weights) and the given rules."""
-    return paper("r", "review") + level_scheme("s", domain, weights + "\n" + extra_weights, rules, arity)
+def rules_scheme(domain, weights, rules, arity=2):
+    """A paper with one scheme s: the named weights (a dict) and the given rules."""
+    return paper_toml("r", "review") + level_scheme_toml("s", arity, rules, weights, domain)
 
 
 
@@ -493,7 +371,7 @@ def test_symmetry_centre_from_the_weights_that_do_not_vanish(tmp_path, phantom):
     # a^k = a_(-3) .. a_3 with a_i = a_(-i) (a_(+-1) = 1/2 + w, a_(+-3) = -w, a_0 = 1): centre 0,
     # support [-3, 3]; the printed index range [-5, 3] would give the centre -1
     rules = [(0, [0], ["1"]), (1, [-1, 0, 1, 2, 3], ["-w", "1/2 + w", "1/2 + w", "-w", phantom])]
-    text = rules_scheme("(0, pi/2)", 'w = "1/16 + sin(alpha/2^k)^2"', rules) + claims(
+    text = rules_scheme("(0, pi/2)", {"w": "1/16 + sin(alpha/2^k)^2"}, rules) + claims(
         ("level-symmetry", "{ center = 0 }", ""),
         ("level-symmetry", '{ center = "-1" }', ""),
         ("nonstationary-support", "{ lower = -3, upper = 3 }", ""),
@@ -508,7 +386,7 @@ def test_symmetry_centre_from_the_weights_that_do_not_vanish(tmp_path, phantom):
     assert not any("[-5, 3]" in e for e in smooth.evidence)
 
 
-POLE_SCHEME = rules_scheme("(0, pi/2]", 'w = "1/16 + sin(alpha/2^k)^2"', FOUR_POINT_RULES)
+POLE_SCHEME = rules_scheme("(0, pi/2]", {"w": "1/16 + sin(alpha/2^k)^2"}, FOUR_POINT_RULES)
 
 
 @pytest.mark.parametrize("kind, stated", [
@@ -531,7 +409,7 @@ def test_stated_objects_must_exist_on_the_set_of_h(tmp_path, kind, stated):
 def test_the_same_stated_objects_without_the_pole(tmp_path):
     # on (0, pi/2) every tan(h) is finite: tan(h)^2 = h^2 + ..., so the terms are
     # 2^k tan(h)^2 ~ alpha^2 2^(-k) (converges) and 4^k tan(h)^2 ~ alpha^2 (diverges)
-    text = rules_scheme("(0, pi/2)", 'w = "1/16 + sin(alpha/2^k)^2"', FOUR_POINT_RULES) + claims(
+    text = rules_scheme("(0, pi/2)", {"w": "1/16 + sin(alpha/2^k)^2"}, FOUR_POINT_RULES) + claims(
         ("level-series", '{ weight = 1, converges = true, norm = true, symbol = "1/16 + tan(alpha/2^k)^2*z", limit_symbol = "1/16" }', ""),
         # no limit_symbol: the target is lim c^k = 1/16 (tan(h)^2 -> 0)
         ("level-series", '{ weight = 1, converges = true, norm = true, symbol = "1/16 + tan(alpha/2^k)^2*z" }', ""),
@@ -548,7 +426,7 @@ def test_limit_symbol_alone_is_the_target_of_the_scheme_masks(tmp_path):
     # (-1/8 at z^+-3) leaves |a_3^k - (-1/8)| -> 1/16: the terms do not tend to 0
     four = "(-1/16)*z^-3 + (9/16)*z^-1 + 1 + (9/16)*z - (1/16)*z^3"
     wrong = "(-1/8)*z^-3 + (9/16)*z^-1 + 1 + (9/16)*z - (1/8)*z^3"
-    text = rules_scheme("(0, pi/2)", 'w = "1/16 + sin(alpha/2^k)^2"', FOUR_POINT_RULES) + claims(
+    text = rules_scheme("(0, pi/2)", {"w": "1/16 + sin(alpha/2^k)^2"}, FOUR_POINT_RULES) + claims(
         ("level-series", f'{{ weight = 1, converges = true, norm = true, limit_symbol = "{four}" }}', ""),
         ("level-series", f'{{ weight = 1, converges = true, norm = true, limit_symbol = "{wrong}" }}', ""))
     good, bad_ = results(tmp_path, text)
@@ -557,16 +435,13 @@ def test_limit_symbol_alone_is_the_target_of_the_scheme_masks(tmp_path):
 
 
 def test_symbol_fields_belong_to_the_norm_series(tmp_path):
-    path = tmp_path / "r.toml"
-    path.write_text(POLE_SCHEME + claims(
+    err = input_error(tmp_path, POLE_SCHEME + claims(
         ("level-series", '{ weight = 1, converges = true, of = "w - 1/16", symbol = "1 + z" }', "")))
-    with pytest.raises(InputError) as err:
-        audit(load_paper(path))
-    assert err.value.where.field == "stated"
+    assert err.where.field == "stated"
 
 
 def test_counterexamples_are_exact_points(tmp_path):
-    text = rules_scheme("(0, 4)", 'w = "1/16 + sin(alpha/2^k)^2"', FOUR_POINT_RULES) + claims(
+    text = rules_scheme("(0, 4)", {"w": "1/16 + sin(alpha/2^k)^2"}, FOUR_POINT_RULES) + claims(
         # cos(h) > 0 on (pi/2 - 10^-20, pi/2): the point must lie inside, below pi/2
         ("level-relation", '{ lhs = "cos(alpha/2^k)", relation = "<", rhs = "0" }',
          'domain = { alpha = "(pi/2 - 1/10^20, pi/2)" }'),
@@ -591,7 +466,7 @@ def test_a_pole_that_is_no_pi_multiple_is_named_exactly(tmp_path):
     # 3 cos(h) - 1 = 0 at h = arccos(1/3) ~ 1.2309594 in (0, 4).  Here t = tan(h/4) (N = 2):
     # tan(h/2) = 1/sqrt(2) = 2t/(1 - t^2) gives t = sqrt(3) - sqrt(2), a root of
     # t^4 - 10 t^2 + 1 (irreducible: its roots are +-sqrt(2) +- sqrt(3))
-    text = rules_scheme("(0, 4)", 'w = "1/16 + 1/(3*cos(alpha/2^k) - 1)"', FOUR_POINT_RULES) + claims(
+    text = rules_scheme("(0, 4)", {"w": "1/16 + 1/(3*cos(alpha/2^k) - 1)"}, FOUR_POINT_RULES) + claims(
         ("level-factor", "{ divides = true }", ""))
     (r,) = results(tmp_path, text)
     assert r.verdict.value == "refuted"
@@ -603,7 +478,7 @@ def test_a_pole_that_is_no_pi_multiple_is_named_exactly(tmp_path):
     assert abs(float(at["alpha_approx"]) - float(sympy.acos(sympy.Rational(1, 3)))) < 1e-8
 
 
-E3_AND_FOUR_POINT = rules_scheme("[0, pi)", 'c = "cos(alpha/3^(k+1))"', E3_RULES, arity=3)
+E3_AND_FOUR_POINT = rules_scheme("[0, pi)", {"c": "cos(alpha/3^(k+1))"}, E3_RULES, arity=3)
 
 
 def test_alpha_zero_alone_is_the_stationary_scheme(tmp_path):
@@ -614,7 +489,7 @@ def test_alpha_zero_alone_is_the_stationary_scheme(tmp_path):
     assert f.verdict.value == "verified", f.evidence
     # the 4-point rules with W = 1/16 + sin h: at alpha = 0 the (stationary) 4-point scheme
     # (Dyn-Gregory-Levin 1987): C^1, not C^2; and w = 1/16 at every level, |w - 1/16| = 0
-    text = rules_scheme("[0, pi/2)", 'w = "1/16 + sin(alpha/2^k)"', FOUR_POINT_RULES) + claims(
+    text = rules_scheme("[0, pi/2)", {"w": "1/16 + sin(alpha/2^k)"}, FOUR_POINT_RULES) + claims(
         ("level-smoothness", "{ class = 1 }", 'at = { alpha = "0" }'),
         ("level-smoothness", "{ class = 2 }", 'at = { alpha = "0" }'),
         ("level-series", "{ weight = 5, converges = true, norm = true }", 'at = { alpha = "0" }'),
@@ -635,20 +510,10 @@ def test_dyn_levin_needs_the_limits_own_difference_scheme_to_converge(tmp_path):
     # contractive, so S_{a_3} does not converge and the divided-difference argument fails
     limit = ("(-1/128)*z^-3 + (17/128)*z^-1 + (15/64) + (17/128)*z + (17/64)*z^2 + (31/64)*z^3 + "
              "(17/64)*z^4 + (17/128)*z^5 + (15/64)*z^6 + (17/128)*z^7 + (-1/128)*z^9")
-    text = f"""
-[paper]
-id = "g2"
-title = "generator route"
-source = "none.txt"
-[schemes.s]
-arity = 2
-level = "k"
-symbol = "{limit} + w*(1 + z)^3*z^2"
-[schemes.s.parameters.alpha]
-domain = "(0, pi/2)"
-[schemes.s.weights]
-w = "sin(alpha/2^k)^4"
-""" + claims(("level-smoothness", "{ class = 3 }", ""), ("level-smoothness", "{ class = 2 }", ""))
+    text = (paper_toml("g2", "generator route")
+            + level_scheme_toml("s", 2, [], {"w": "sin(alpha/2^k)^4"}, "(0, pi/2)",
+                                symbol=f"{limit} + w*(1 + z)^3*z^2")
+            + claims(("level-smoothness", "{ class = 3 }", ""), ("level-smoothness", "{ class = 2 }", "")))
     c3, c2 = results(tmp_path, text)
     # independently: b = (1/2) a_4 = 8 a/(1 + z)^4 and its transition matrix
     # A_0 = (b_(2i - j))_(i,j = 0..7) has spectral radius 13/8 >= 1 (exact eigenvalue)

@@ -1,38 +1,21 @@
 """Claims over a parameter range (review of issue 12): each truth is argued beside its test."""
 import pytest
-from helpers import audit_toml
+from helpers import audit_toml, paper_toml, scheme_toml
 from helpers import claim_toml as claim
 
 from verify.core.errors import InputError
 
-HEADER = """
-[paper]
-id = "t"
-title = "test"
-source = "none.txt"
-
-# the 4-point family: interpolatory; (1+z)^4 divides the symbol only at w = 1/16 (DD4, C^1 not
-# C^2), otherwise (1+z)^2; w = 0 is the hat function (C^0, not C^1); C^1 on (0, 1/8)
-[schemes.fp]
-arity = 2
-mask = { lowest = -3, coefficients = "[-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w]" }
-[schemes.fp.parameters.w]
-
-# (1+z)^2/(2z) (1 + 2w - w(z + 1/z)); the last factor is 1 + 4w at z = -1, so a third factor
-# (1+z) divides only at w = -1/4, where the mask is the cubic B-spline (1+z)^4/(8 z^2), C^2;
-# at w = -1/2 it is (1+z)^2 (1+z^2)/(4 z^2) = b(z) (1+z^2)/(1+z) with b = Chaikin's (1+z)^3/(4 z^2):
-# phi = (psi + psi(. - 1))/2 with psi the quadratic B-spline, Hoelder exponent 2
-[schemes.q]
-arity = 2
-symbol = "(1+z)^2/(2*z)*(1 + 2*w - w*(z + 1/z))"
-[schemes.q.parameters.w]
-
-[schemes.two]
-arity = 2
-mask = { lowest = -3, coefficients = "[-w, 0, 1/2 + v, 1, 1/2 + v, 0, -w]" }
-[schemes.two.parameters.w]
-[schemes.two.parameters.v]
-"""
+HEADER = (paper_toml()
+          # the 4-point family: interpolatory; (1+z)^4 divides the symbol only at w = 1/16 (DD4, C^1 not
+          # C^2), otherwise (1+z)^2; w = 0 is the hat function (C^0, not C^1); C^1 on (0, 1/8)
+          + scheme_toml("fp", mask="[-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w]", lowest=-3, parameters={"w": None})
+          # (1+z)^2/(2z) (1 + 2w - w(z + 1/z)); the last factor is 1 + 4w at z = -1, so a third factor
+          # (1+z) divides only at w = -1/4, where the mask is the cubic B-spline (1+z)^4/(8 z^2), C^2;
+          # at w = -1/2 it is (1+z)^2 (1+z^2)/(4 z^2) = b(z) (1+z^2)/(1+z) with b = Chaikin's (1+z)^3/(4 z^2):
+          # phi = (psi + psi(. - 1))/2 with psi the quadratic B-spline, Hoelder exponent 2
+          + scheme_toml("q", symbol="(1+z)^2/(2*z)*(1 + 2*w - w*(z + 1/z))", parameters={"w": None})
+          + scheme_toml("two", mask="[-w, 0, 1/2 + v, 1, 1/2 + v, 0, -w]", lowest=-3,
+                        parameters={"w": None, "v": None}))
 
 
 def run(tmp_path, claim_text: str):

@@ -1,39 +1,20 @@
 """Reproducers of false verdicts on regularity claims (issue 12), each with its truth argued here."""
 import pytest
-from helpers import audit_toml
+from helpers import audit_toml, paper_toml, scheme_toml, write_toml
 from helpers import claim_toml as claim
 
 from verify.core.errors import InputError
 
-HEADER = """
-[paper]
-id = "t"
-title = "test"
-source = "none.txt"
-
-# phi = phi_4pt(w = 1/32) * chi_[0,3] * chi_[0,3] / 9: the 4-point limit is C^1 for
-# 0 < w < (sqrt(5) - 1)/8, each box convolution adds a derivative: C^3, exponent > 3
-[schemes.fp3]
-arity = 2
-symbol = "(-z^(-3)/32 + 17/32*z^(-1) + 1 + 17/32*z - z^3/32)*(1+z^3)^2/4"
-
-[schemes.sz]
-arity = 2
-mask = { lowest = -1, coefficients = "[-7, 1, 31, 39, 39, 31, 1, -7]/64" }
-
-# (1+z)^4/(8 z^2) (1 + 2w - w(z + 1/z)): a_4/2 = 1 + 2w - w(z + 1/z) and
-# a_3/2 = (1+z)(1 + 2w - w(z + 1/z))/2 with residue sums 1/2 + w, 1/2 + w (by hand):
-# (1/2) S_3 is contractive for 0 <= w < 1/2, so every member of (0, 1/4) is C^2
-[schemes.fam]
-arity = 2
-symbol = "(1+z)^4/(8*z^2)*(1 + 2*w - w*(z + 1/z))"
-[schemes.fam.parameters.w]
-domain = "[0, 1]"
-
-[schemes.dd4]
-arity = 2
-mask = { lowest = -3, coefficients = "[-1, 0, 9, 16, 9, 0, -1]/16" }
-"""
+HEADER = (paper_toml()
+          # phi = phi_4pt(w = 1/32) * chi_[0,3] * chi_[0,3] / 9: the 4-point limit is C^1 for
+          # 0 < w < (sqrt(5) - 1)/8, each box convolution adds a derivative: C^3, exponent > 3
+          + scheme_toml("fp3", symbol="(-z^(-3)/32 + 17/32*z^(-1) + 1 + 17/32*z - z^3/32)*(1+z^3)^2/4")
+          + scheme_toml("sz", mask="[-7, 1, 31, 39, 39, 31, 1, -7]/64", lowest=-1)
+          # (1+z)^4/(8 z^2) (1 + 2w - w(z + 1/z)): a_4/2 = 1 + 2w - w(z + 1/z) and
+          # a_3/2 = (1+z)(1 + 2w - w(z + 1/z))/2 with residue sums 1/2 + w, 1/2 + w (by hand):
+          # (1/2) S_3 is contractive for 0 <= w < 1/2, so every member of (0, 1/4) is C^2
+          + scheme_toml("fam", symbol="(1+z)^4/(8*z^2)*(1 + 2*w - w*(z + 1/z))", parameters={"w": "[0, 1]"})
+          + scheme_toml("dd4", mask="[-1, 0, 9, 16, 9, 0, -1]/16", lowest=-3))
 
 
 def run(tmp_path, claim_text: str):
@@ -100,26 +81,17 @@ weights = ["5", "-1/16", "9/16", "9/16", "-1/16"]
         run(tmp_path, text)
 
 
-SECOND = """
-# phi_a = (psi + 2 psi(. - 1) + psi(. - 2))/4 with psi the cubic B-spline: a = b c(z^2)/c(z),
-# c = (1+z)^2; the shifts of psi span the cubics, so the limit generates degree 3, while one step
-# keeps only linear data ((1+z)^2 alone divides a)
-[schemes.sz2]
-arity = 2
-symbol = "(1+z)^2*(1+z^2)^2/8"
-
-# (1+z)^6 (-3 + 8z - 3z^2)/(64 z^4): (1/2) S_6 has the mask (-3 + 8z - 3z^2)/2 (by hand), whose
-# norm and T_0 eigenvalue are both 4, so rho = 4 = 2^2 and the exponent is 5 - 2 = 3 exactly
-[schemes.rho4]
-arity = 2
-symbol = "(1+z)^6*(-3 + 8*z - 3*z^2)/(64*z^4)"
-
-# at w = sqrt(2)/8, 2 w^2 = 1/16: the member is DD4 (C^1)
-[schemes.fp2]
-arity = 2
-mask = { lowest = -3, coefficients = "[-2*w^2, 0, 1/2 + 2*w^2, 1, 1/2 + 2*w^2, 0, -2*w^2]" }
-[schemes.fp2.parameters.w]
-"""
+SECOND = (
+    # phi_a = (psi + 2 psi(. - 1) + psi(. - 2))/4 with psi the cubic B-spline: a = b c(z^2)/c(z),
+    # c = (1+z)^2; the shifts of psi span the cubics, so the limit generates degree 3, while one step
+    # keeps only linear data ((1+z)^2 alone divides a)
+    scheme_toml("sz2", symbol="(1+z)^2*(1+z^2)^2/8")
+    # (1+z)^6 (-3 + 8z - 3z^2)/(64 z^4): (1/2) S_6 has the mask (-3 + 8z - 3z^2)/2 (by hand), whose
+    # norm and T_0 eigenvalue are both 4, so rho = 4 = 2^2 and the exponent is 5 - 2 = 3 exactly
+    + scheme_toml("rho4", symbol="(1+z)^6*(-3 + 8*z - 3*z^2)/(64*z^4)")
+    # at w = sqrt(2)/8, 2 w^2 = 1/16: the member is DD4 (C^1)
+    + scheme_toml("fp2", mask="[-2*w^2, 0, 1/2 + 2*w^2, 1, 1/2 + 2*w^2, 0, -2*w^2]", lowest=-3,
+                  parameters={"w": None}))
 
 
 @pytest.mark.parametrize("kind, stated, scheme, expected", [
@@ -141,9 +113,8 @@ def test_an_exponent_that_is_an_integer_in_log_form_decides_past_the_class_budge
     from verify.analysis.stationary import Budget
     from verify.claims.engine import audit
     from verify.core.loader import load_paper
-    path = tmp_path / "t.toml"
-    path.write_text(HEADER + SECOND + claim("not-smooth", "{ class = 3 }", "rho4", cid="a")
-                    + claim("smoothness", "{ class = 2, maximal = true }", "rho4", cid="b"))
+    path = write_toml(tmp_path, HEADER + SECOND + claim("not-smooth", "{ class = 3 }", "rho4", cid="a")
+                      + claim("smoothness", "{ class = 2, maximal = true }", "rho4", cid="b"))
     results = [o.result for o in audit(load_paper(path), budget=Budget(max_class=1)).outcomes]
     assert [r.verdict.value for r in results] == ["verified", "verified"]
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import pytest
 import sympy
+from helpers import claim_toml, level_scheme_toml
 
 from verify.claims.engine import audit, prepare
 from verify.core.errors import InputError
@@ -280,7 +281,7 @@ def test_bad_stated_field(tmp_path, kind, stated, field, fragment):
 def test_printed_decimal_given_as_approx_is_accepted(tmp_path):
     text = paper(claims=claim(kind="support-size", stated='{ size = { approx = "5.5" } }'))
     [item] = prepare(load_paper(write(tmp_path, text)))
-    size = item.stated["size"]
+    size = item.stated.size
     assert isinstance(size, PrintedDecimal)
     assert (size.value, size.radius) == (sympy.Rational(11, 2), sympy.Rational(1, 20))
 
@@ -535,34 +536,11 @@ def test_values_compared_with_rationals_must_be_rational(tmp_path, kind, stated,
 
 
 # ----------------------------------------------------------------------------- non-stationary
-LEVEL_SCHEME = '''
-[schemes.t]
-arity = 3
-level = "{level}"
-[schemes.t.parameters.alpha]
-domain = "(0, pi/3)"
-[schemes.t.functions.T]
-kind = "trig-bspline"
-order = {order}
-[schemes.t.weights]
-w0 = "{weight}"
-[[schemes.t.rules]]
-residue = 0
-offsets = [0]
-weights = ["w0"]
-[[schemes.t.rules]]
-residue = 1
-offsets = [0]
-weights = ["w0"]
-[[schemes.t.rules]]
-residue = 2
-offsets = [0]
-weights = ["w0"]
-'''
-
-
 def level_file(level="k", order=4, weight="T(alpha/(2*3^k), alpha/3^k)"):
-    return PAPER + LEVEL_SCHEME.format(level=level, order=order, weight=weight)
+    """A ternary level-dependent scheme t whose one weight w0 is a trigonometric B-spline T."""
+    rules = [(residue, [0], ["w0"]) for residue in range(3)]
+    return PAPER + level_scheme_toml("t", 3, rules, {"w0": weight}, "(0, pi/3)", level=level,
+                                     functions={"T": {"kind": "trig-bspline", "order": order}})
 
 
 def test_level_scheme_loads(tmp_path):
@@ -585,15 +563,7 @@ def test_trig_bspline_point_must_be_rational_multiple_of_mesh(tmp_path):
 
 
 def test_stationary_kind_on_level_scheme_is_rejected(tmp_path):
-    text = level_file() + '''
-[[claims]]
-id = "c"
-kind = "smoothness"
-scheme = "t"
-location = "x"
-quote = "x"
-stated = { class = 1 }
-'''
+    text = level_file() + claim_toml("smoothness", "{ class = 1 }", "t")
     assert "non-stationary" in error_of(tmp_path, text, stage="prepare")
 
 

@@ -3,6 +3,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from helpers import claim_toml, paper_toml, scheme_toml, write_toml
 
 from verify.claims.engine import audit
 from verify.core.loader import load_paper
@@ -62,33 +63,12 @@ def test_optimality_claims_get_an_exponent_figure_from_their_derivation(fixture_
 
 
 def test_parametric_scheme_without_values_gets_no_figure(tmp_path):
-    path = tmp_path / "p.toml"
-    path.write_text('''[paper]
-id = "p"
-title = "T"
-source = "t.txt"
-
-[schemes.s]
-arity = 2
-parameters = { w = { domain = "(0, 1/8)" } }
-mask = { lowest = -3, coefficients = "[-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w]" }
-
-[[claims]]
-id = "t"
-kind = "uncheckable"
-location = "p. 1"
-quote = "q"
-stated = { reason = "r" }
-
-[[claims]]
-id = "u"
-kind = "type"
-scheme = "s"
-location = "p. 1"
-quote = "q"
-stated = { type = "interpolating" }
-at = { w = "1/16" }
-''', encoding="utf-8")
+    path = write_toml(tmp_path, paper_toml("p", "T", "t.txt")
+                      + scheme_toml("s", mask="[-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w]", lowest=-3,
+                                    parameters={"w": "(0, 1/8)"})
+                      + claim_toml("uncheckable", '{ reason = "r" }', cid="t")
+                      + claim_toml("type", '{ type = "interpolating" }', "s", 'at = { w = "1/16" }', cid="u"),
+                      "p.toml")
     paper = load_paper(path)
     assert [(k, {n: str(v) for n, v in at.items()}) for k, at in instances(paper)] == [("s", {"w": "1/16"})]
 

@@ -7,7 +7,7 @@ The contract every kind follows is on :class:`Kind` and in docs/kinds.md.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 import flint
@@ -31,16 +31,8 @@ def register(cls):
 
 @dataclass(frozen=True)
 class Stated:
-    """Base of the typed records that ``Kind.parse`` returns (one frozen dataclass per kind).
-
-    Fields are read as attributes; ``record["field"]`` reads the same field, for callers that
-    look at a prepared claim by field name.
-    """
-
-    def __getitem__(self, name: str) -> Any:
-        if name not in {f.name for f in fields(self)}:
-            raise KeyError(name)
-        return getattr(self, name)
+    """Base of the typed records that ``Kind.parse`` returns (one frozen dataclass per kind);
+    fields are read as attributes."""
 
 
 class Kind:

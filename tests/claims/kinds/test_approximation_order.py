@@ -2,8 +2,7 @@
 Textbook: DD4 reproduces cubics (order 4); the B-splines reproduce only linear functions
 (order 2: Chaikin, the cubic B-spline); the hat dilated by 3 does not converge (no order; see
 test_convergence.py)."""
-import pytest
-from helpers import assert_input_error, audit_toml, claims_toml, cli_check, paper_toml, scheme_toml
+from helpers import audit_toml, bad_input_tests, claims_toml, paper_toml, scheme_toml
 
 HEADER = (paper_toml()
           + scheme_toml("dd4", mask="[-1, 0, 9, 16, 9, 0, -1]/16", lowest=-3)
@@ -29,16 +28,12 @@ def test_verdicts(tmp_path):
     assert "does not converge" in results[5].correction
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ("{}", "stated.order", "missing"),
     ("{ order = -1 }", "stated.order", ">= 0"),
     ('{ order = "4" }', "stated.order", "integer"),
     ("{ order = 4, degree = 3 }", "stated.degree", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, HEADER + claims_toml(("approximation-order", stated, "dd4")), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, HEADER + claims_toml(("approximation-order", "{ order = -1 }", "dd4")), capsys)
-    assert status == 2 and "t.toml: claim c0: field 'stated.order': must be >= 0" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "approximation-order", HEADER, "dd4", BAD_INPUT,
+    cli=("{ order = -1 }", "t.toml: claim c0: field 'stated.order': must be >= 0"))

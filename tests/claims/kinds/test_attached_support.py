@@ -4,9 +4,8 @@ the support of S^k delta, as a formula in k and S (S = each endpoint of supp(S^k
 Chaikin, a = [1, 3, 3, 1]/4 from index -2: tau = a'(1)/2 = (-2 - 3 + 0 + 1)/4/2 = -1/2, so
 c_k = -tau (1 - 2^-k)/(m - 1) = (1 - 2^-k)/2; supp(S^k delta) = (2^k - 1) [-2, 1]; the attached
 values are (1 - 2^-k)/2 + [-2, 1] (1 - 2^-k) = [-3/2, 3/2] (1 - 2^-k)."""
-import pytest
 import sympy
-from helpers import assert_input_error, audit_toml, claims_toml, cli_check, paper_toml, scheme_toml
+from helpers import audit_toml, bad_input_tests, claims_toml, paper_toml, scheme_toml
 
 HEADER = paper_toml() + scheme_toml("chaikin", symbol="(1 + z)^3/(4*z^2)")
 
@@ -38,16 +37,12 @@ def test_verdicts(tmp_path):
     assert sympy.simplify(upper - sympy.Rational(3, 2) * (1 - 2**-k)) == 0
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ("{}", "stated.expression", "missing"),
     ('{ expression = "S/2^n" }', "stated.expression", None),          # n is no variable here
     ("{ expression = 0.5 }", "stated.expression", "float"),
     ('{ expression = "S", lower = 0 }', "stated.lower", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, HEADER + claims_toml(("attached-support", stated, "chaikin")), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, HEADER + claims_toml(("attached-support", "{}", "chaikin")), capsys)
-    assert status == 2 and "t.toml: claim c0: field 'stated.expression': missing required field" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "attached-support", HEADER, "chaikin", BAD_INPUT,
+    cli=("{}", "t.toml: claim c0: field 'stated.expression': missing required field"))

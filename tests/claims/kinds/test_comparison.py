@@ -5,8 +5,7 @@ the family at w = 13/64 is C^0 and not C^1, a certificate that needs products of
 transition matrices (tests/claims/test_engine.py), so with --max-word-length 1 it is undecided."""
 import json
 
-import pytest
-from helpers import assert_input_error, audit_toml, claims_toml, cli_check, paper_toml, scheme_toml, write_toml
+from helpers import audit_toml, bad_input_tests, claims_toml, paper_toml, scheme_toml, write_toml
 
 from verify.cli import main
 
@@ -48,7 +47,7 @@ def test_undecided_classes_are_inconclusive(tmp_path, capsys):
     assert claim["derived"]["fam (w = 13/64)"]["class"] is None
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ('{ peers = [{ scheme = "b3" }] }', "stated", "give 'support' and/or 'smoothness'"),
     ('{ peers = [{ scheme = "b3" }], support = "equal" }', "stated.support", "expected one of: larger, smaller"),
     ('{ peers = [{ scheme = "b3" }], smoothness = "lower" }', "stated.smoothness", "expected one of: higher"),
@@ -57,12 +56,7 @@ def test_undecided_classes_are_inconclusive(tmp_path, capsys):
     ('{ peers = [{ scheme = "nope" }], support = "smaller" }', "stated.peers[0].scheme", "unknown scheme"),
     ('{ peers = [{ scheme = "fam" }], support = "smaller" }', "stated.peers[0].at", "no value for parameter"),
     ('{ peers = [{ scheme = "b3" }], support = "smaller", size = 3 }', "stated.size", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, HEADER + claims_toml(("comparison", stated, "chaikin")), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, HEADER + claims_toml(("comparison", '{ peers = [{ scheme = "b3" }] }', "chaikin")),
-                            capsys)
-    assert status == 2 and "t.toml: claim c0: field 'stated': give 'support' and/or 'smoothness'" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "comparison", HEADER, "chaikin", BAD_INPUT,
+    cli=('{ peers = [{ scheme = "b3" }] }', "t.toml: claim c0: field 'stated': give 'support' and/or 'smoothness'"))

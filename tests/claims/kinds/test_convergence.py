@@ -1,6 +1,5 @@
 """Claim kind `convergence`: S_a converges iff (1/m) S_1 is contractive (Dyn-Gregory-Levin 1991)."""
-import pytest
-from helpers import assert_input_error, audit_toml, claims_toml, cli_check, paper_toml, scheme_toml
+from helpers import audit_toml, bad_input_tests, claims_toml, paper_toml, scheme_toml
 
 HEADER = (paper_toml()
           # DD4: (1/2) S_1 has the mask 2a/(1 + z), contractive for some L (textbook: C^1)
@@ -25,15 +24,12 @@ def test_verdicts(tmp_path):
     assert [r.verdict.value for r in results] == ["verified", "refuted", "refuted", "verified"]
 
 
-@pytest.mark.parametrize("stated, scheme, extra, field, match", [
+BAD_INPUT = [
     ("{ converges = true }", "dd4", "", "stated.converges", "unknown field"),
     ("{}", "fam", "", "at", "give their values in 'at'"),
     ("{}", "fam", 'at = { w = "1/2" }', "at.w", "domain"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, scheme, extra, field, match):
-    assert_input_error(tmp_path, HEADER + claims_toml(("convergence", stated, scheme, extra)), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, HEADER + claims_toml(("convergence", "{ converges = true }", "dd4")), capsys)
-    assert status == 2 and "t.toml: claim c0: field 'stated.converges': unknown field" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "convergence", HEADER, "dd4", BAD_INPUT,
+    cli=("{ converges = true }", "t.toml: claim c0: field 'stated.converges': unknown field"),
+    argnames="stated, scheme, extra, field, match")

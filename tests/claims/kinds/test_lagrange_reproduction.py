@@ -1,8 +1,7 @@
 """Claim kind `lagrange-reproduction`: sum_a p(a) L_a(x) = p(x) for every p of degree <= d (no
 scheme).  Textbook: interpolation at n distinct nodes reproduces exactly the polynomials of degree
 <= n - 1; x^n at nodes 0, 1 is interpolated by x, so x^2 is not reproduced (x^2 - x != 0)."""
-import pytest
-from helpers import assert_input_error, audit_toml, claims_toml, cli_check, paper_toml
+from helpers import audit_toml, bad_input_tests, claims_toml, paper_toml
 
 
 def run(tmp_path, *claims):
@@ -19,7 +18,7 @@ def test_verdicts(tmp_path):
     assert [r.verdict.value for r in results] == ["verified", "verified", "refuted", "refuted", "verified"]
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ("{ degree = 1 }", "stated.nodes", "missing"),
     ("{ nodes = [], degree = 0 }", "stated.nodes", "at least 1"),
     ("{ nodes = [0, 0], degree = 0 }", "stated.nodes", "distinct"),
@@ -29,12 +28,7 @@ def test_verdicts(tmp_path):
     ("{ nodes = [0, 1], degree = -1 }", "stated.degree", ">= 0"),
     ("{ nodes = [0, 1], degree = 33 }", "stated.degree", "above 32"),
     ("{ nodes = [0, 1], degree = 1, x = 0 }", "stated.x", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, paper_toml() + claims_toml(("lagrange-reproduction", stated)), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, paper_toml() + claims_toml(("lagrange-reproduction", "{ nodes = [0, 0], degree = 0 }")),
-                            capsys)
-    assert status == 2 and "t.toml: claim c0: field 'stated.nodes': nodes must be distinct" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "lagrange-reproduction", paper_toml(), None, BAD_INPUT,
+    cli=("{ nodes = [0, 0], degree = 0 }", "t.toml: claim c0: field 'stated.nodes': nodes must be distinct"))

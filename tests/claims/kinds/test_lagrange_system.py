@@ -4,8 +4,15 @@ a_(j + sign m k) = L_k(x_j), the Lagrange polynomials of the nodes -n..n+1 evalu
 point of rule j: the expected masks are built that way here, with Fractions."""
 from fractions import Fraction
 
-import pytest
-from helpers import assert_input_error, audit_toml, bspline, claims_toml, cli_check, paper_toml, scheme_toml
+from helpers import (
+    assert_input_error,
+    audit_toml,
+    bad_input_tests,
+    bspline,
+    claims_toml,
+    paper_toml,
+    scheme_toml,
+)
 
 SCHEMES = (scheme_toml("dd4", mask="[-1, 0, 9, 16, 9, 0, -1]/16", lowest=-3)
            + scheme_toml("chaikin", symbol="(1 + z)^3/(4*z^2)")
@@ -102,7 +109,7 @@ def bad(stated, scheme="dd4"):
     return paper_toml() + SCHEMES + claims_toml(("lagrange-system", stated, scheme))
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ('{ points = [0, "1/2"] }', "stated.n", "missing"),
     ('{ n = [], points = [0, "1/2"] }', "stated.n", "at least 1"),
     ('{ n = 1, points = [0, "1/2"] }', "stated.n", "array of integers"),
@@ -119,19 +126,14 @@ def bad(stated, scheme="dd4"):
     ('{ n = [1], points = [0, "1/2"], index_sign = "-1" }', "stated.index_sign", "integer"),
     ('{ n = [1], points = [0, "1/2"], scheme_n = "1" }', "stated.scheme_n", "integer"),
     ('{ n = [1], points = [0, "1/2"], sign = -1 }', "stated.sign", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, bad(stated), field, match)
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "lagrange-system", paper_toml() + SCHEMES, "dd4", BAD_INPUT,
+    cli=('{ n = [1], points = [0] }', "t.toml: claim c0: field 'stated.points': expected 2 evaluation points"))
 
 
 def test_a_missing_scheme_is_an_input_error(tmp_path):
     assert_input_error(tmp_path, bad('{ n = [1], points = [0, "1/2"] }', None), "scheme", "needs a scheme")
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, bad('{ n = [1], points = [0] }'), capsys)
-    assert status == 2
-    assert "t.toml: claim c0: field 'stated.points': expected 2 evaluation points" in err
 
 
 def test_the_correction_of_a_mask_mismatch_names_the_mask(tmp_path):

@@ -1,9 +1,8 @@
 """Claim kind `level-series`: convergence of sum_k m^(n k) |of_k| or sum_k m^(n k) ||S_{c^k} - S_c||.
 For fixed alpha > 0 a term ~ C h^v = C alpha^v m^(-v k) gives a geometric series of ratio
 m^(n - v): it converges iff v > n (the schemes: LEVEL_HEADER in tests/helpers.py)."""
-import pytest
 import sympy
-from helpers import LEVEL_HEADER, assert_input_error, audit_toml, claims_toml, cli_check
+from helpers import LEVEL_HEADER, audit_toml, bad_input_tests, claims_toml
 
 HAT = "(1/z + 2 + z)/2"          # the limit of asym's masks, the linear B-spline
 
@@ -57,7 +56,7 @@ def test_norm_series(tmp_path):
     assert results[4].derived["order"] == 2
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ('{ converges = true, of = "s" }', "stated.weight", "missing"),
     ('{ weight = -1, converges = true, of = "s" }', "stated.weight", ">= 0"),
     ('{ weight = "1", converges = true, of = "s" }', "stated.weight", "integer"),
@@ -73,13 +72,7 @@ def test_norm_series(tmp_path):
     ('{ weight = 0, converges = true, of = "q + 1" }', "stated.of", None),
     ('{ weight = 0, converges = true, norm = 1 }', "stated.norm", "true or false"),
     ('{ weight = 0, converges = true, of = "s", rate = 1 }', "stated.rate", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, LEVEL_HEADER + claims_toml(("level-series", stated, "asym")), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, LEVEL_HEADER + claims_toml(("level-series", "{ weight = 0, converges = true }", "asym")),
-                            capsys)
-    assert status == 2
-    assert "t.toml: claim c0: field 'stated':" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "level-series", LEVEL_HEADER, "asym", BAD_INPUT,
+    cli=("{ weight = 0, converges = true }", "t.toml: claim c0: field 'stated':"))

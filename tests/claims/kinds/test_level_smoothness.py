@@ -1,8 +1,7 @@
 """Claim kind `level-smoothness`: C^n of a non-stationary scheme by Dyn and Levin's asymptotic
 equivalence (J. Math. Anal. Appl. 193 (1995), Theorem 8), every hypothesis certified (the
 schemes: tests/helpers.py)."""
-import pytest
-from helpers import LEVEL_HEADER, assert_input_error, audit_toml, claims_toml, cli_check
+from helpers import LEVEL_HEADER, assert_input_error, audit_toml, bad_input_tests, claims_toml
 
 
 def run(tmp_path, *claims):
@@ -45,7 +44,7 @@ def test_numerical_evidence_is_labelled_and_decides_nothing(tmp_path):
     assert "numerical_holder_estimates" not in proved.derived
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ("{}", "stated.class", "missing"),
     ("{ class = -1 }", "stated.class", ">= 0"),
     ("{ class = 1.0 }", "stated.class", "float"),
@@ -54,18 +53,13 @@ def test_numerical_evidence_is_labelled_and_decides_nothing(tmp_path):
     ('{ class = 0, evidence_at = "1", evidence_levels = 1 }', "stated.evidence_levels", ">= 2"),
     ('{ class = 0, evidence_at = "1", evidence_levels = 13 }', "stated.evidence_levels", "<= 12"),
     ("{ class = 0, maximal = true }", "stated.maximal", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, LEVEL_HEADER + claims_toml(("level-smoothness", stated, "asym")), field, match)
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "level-smoothness", LEVEL_HEADER, "asym", BAD_INPUT,
+    cli=("{ class = -1 }", "t.toml: claim c0: field 'stated.class': must be >= 0"))
 
 
 def test_the_scheme_needs_one_parameter(tmp_path):
     err = assert_input_error(tmp_path, LEVEL_HEADER + claims_toml(("level-smoothness", "{ class = 0 }", "twoparam")),
                              "parameters", "exactly one parameter")
     assert err.where.scheme == "twoparam"
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, LEVEL_HEADER + claims_toml(("level-smoothness", "{ class = -1 }", "asym")), capsys)
-    assert status == 2
-    assert "t.toml: claim c0: field 'stated.class': must be >= 0" in err

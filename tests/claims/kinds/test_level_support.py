@@ -4,8 +4,7 @@ are l (1 + m + ... + m^(k-1)) = l (m^k - 1)/(m - 1) and likewise for r; checked 
 below (the number of nonzero values of S^k delta, from the definition)."""
 from fractions import Fraction
 
-import pytest
-from helpers import assert_input_error, audit_toml, claims_toml, cli_check, paper_toml, scheme_toml
+from helpers import audit_toml, bad_input_tests, claims_toml, paper_toml, scheme_toml
 
 HEADER = (paper_toml()
           + scheme_toml("chaikin", symbol="(1 + z)^3/(4*z^2)")                    # supp(a) = [-2, 1]
@@ -45,17 +44,13 @@ def test_verdicts(tmp_path):
     assert [r.verdict.value for r in results] == ["verified", "verified", "refuted", "verified", "refuted"]
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ('{ upper = "2^k - 1" }', "stated.lower", "missing"),
     ('{ lower = 0 }', "stated.upper", "missing"),
     ('{ lower = "-2*(2^n - 1)", upper = "2^k - 1" }', "stated.lower", None),    # n is no variable
     ('{ lower = 0, upper = 1.5 }', "stated.upper", "float"),
     ('{ lower = 0, upper = 1, level = "k" }', "stated.level", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, HEADER + claims_toml(("level-support", stated, "chaikin")), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, HEADER + claims_toml(("level-support", "{ lower = 0 }", "chaikin")), capsys)
-    assert status == 2 and "t.toml: claim c0: field 'stated.upper': missing required field" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "level-support", HEADER, "chaikin", BAD_INPUT,
+    cli=("{ lower = 0 }", "t.toml: claim c0: field 'stated.upper': missing required field"))

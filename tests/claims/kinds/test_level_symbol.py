@@ -1,8 +1,7 @@
 """Claim kind `level-symbol`: symbol = factor * quotient as an identity of level-k symbols
 (the scheme asym of tests/helpers.py: a^k(z) = (1/2 - s)/z + 1 + (1/2 + s) z)."""
-import pytest
 import sympy
-from helpers import LEVEL_HEADER, assert_input_error, audit_toml, claims_toml, cli_check
+from helpers import LEVEL_HEADER, assert_input_error, audit_toml, bad_input_tests, claims_toml
 
 QUOTIENT = "(1/2 - s)/z + 1/2 + s"
 WRONG = "(1/2)/z + 1/2 + s"           # (1 + z) WRONG = 1/(2z) + (1 + s) + (1/2 + s) z: z^-1, z^0 off by -s
@@ -39,7 +38,7 @@ def test_verdicts(tmp_path):
     assert results[4].derived["mask_undefined_at"] == {"alpha": "2*pi/3", "k": 0}
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ('{ factor = "1 + z" }', "stated.quotient", "missing"),
     ('{ quotient = "1/(1 + z)" }', "stated.quotient", "Laurent polynomial"),
     ('{ quotient = "sin(z)" }', "stated.quotient", "Laurent polynomial"),
@@ -50,19 +49,13 @@ def test_verdicts(tmp_path):
     ('{ quotient = 0.5 }', "stated.quotient", None),
     ('{ quotient = "1", factor = 0.5 }', "stated.factor", "float"),
     ('{ quotient = "1", divisor = "1 + z" }', "stated.divisor", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, LEVEL_HEADER + claims_toml(("level-symbol", stated, "asym")), field, match)
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "level-symbol", LEVEL_HEADER, "asym", BAD_INPUT,
+    cli=('{ quotient = "1/(1 + z)" }', "t.toml: claim c0: field 'stated.quotient'", "Laurent polynomial"))
 
 
 def test_the_scheme_needs_one_parameter(tmp_path):
     err = assert_input_error(tmp_path, LEVEL_HEADER + claims_toml(("level-symbol", '{ quotient = "1" }', "twoparam")),
                              "parameters", "has 2: alpha, beta")
     assert err.where.scheme == "twoparam"
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, LEVEL_HEADER + claims_toml(("level-symbol", '{ quotient = "1/(1 + z)" }', "asym")),
-                            capsys)
-    assert status == 2
-    assert "t.toml: claim c0: field 'stated.quotient'" in err and "Laurent polynomial" in err

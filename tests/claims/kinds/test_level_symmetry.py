@@ -2,9 +2,8 @@
 [l, r] of the masks; the basic limit function is then symmetric about c/(2(m-1))."""
 from fractions import Fraction
 
-import pytest
 import sympy
-from helpers import LEVEL_HEADER, assert_input_error, audit_toml, claims_toml, cli_check, level_scheme_toml
+from helpers import LEVEL_HEADER, audit_toml, bad_input_tests, claims_toml, level_scheme_toml
 
 # binary, mask a_0..a_3 = [c, 1 - c, 1 - c, c] with c = cos(h)^2/4 (rules p_2i = (1 - c) p_i +
 # c p_(i+1) for a_0, a_2 ... read off as a_(r - 2t)): support [0, 3], l + r = 3, a_i = a_(3-i),
@@ -46,19 +45,15 @@ def test_verdicts(tmp_path):
     assert results[5].derived["mask_undefined_at"] == {"alpha": "2*pi/3", "k": 0}
 
 
-@pytest.mark.parametrize("stated, scheme, field, match", [
+BAD_INPUT = [
     ("{}", "e3", "stated.center", "missing"),
     ('{ center = "pi" }', "e3", "stated.center", "rational"),
     ("{ center = 0.5 }", "e3", "stated.center", "float"),
     ('{ center = "x" }', "e3", "stated.center", None),
     ("{ center = 0, axis = 0 }", "e3", "stated.axis", "unknown field"),
     ("{ center = 0 }", "noparam", "parameters", "exactly one parameter"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, scheme, field, match):
-    assert_input_error(tmp_path, LEVEL_HEADER + claims_toml(("level-symmetry", stated, scheme)), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, LEVEL_HEADER + claims_toml(("level-symmetry", '{ center = "pi" }', "e3")), capsys)
-    assert status == 2
-    assert "t.toml: claim c0: field 'stated.center'" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "level-symmetry", LEVEL_HEADER, "e3", BAD_INPUT,
+    cli=('{ center = "pi" }', "t.toml: claim c0: field 'stated.center'"),
+    argnames="stated, scheme, field, match")

@@ -1,8 +1,7 @@
 """Claim kind `mask-support`: the first and last index of the nonzero mask coefficients.
 By hand: DD4 [-1, 0, 9, 16, 9, 0, -1]/16 from -3: [-3, 3]; a list with zero ends, [0, 1, 2, 1, 0]/4
 from -2: the nonzero run is a_-1..a_1, [-1, 1]; Chaikin's symbol (1 + z)^3/(4 z^2): [-2, 1]."""
-import pytest
-from helpers import assert_input_error, audit_toml, claims_toml, cli_check, paper_toml, scheme_toml
+from helpers import audit_toml, bad_input_tests, claims_toml, paper_toml, scheme_toml
 
 HEADER = (paper_toml()
           + scheme_toml("dd4", mask="[-1, 0, 9, 16, 9, 0, -1]/16", lowest=-3)
@@ -25,17 +24,13 @@ def test_verdicts(tmp_path):
     assert results[2].derived == {"mask_support": "[-1, 1]"}
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ("{ upper = 3 }", "stated.lower", "missing"),
     ("{ lower = -3 }", "stated.upper", "missing"),
     ('{ lower = "-3", upper = 3 }', "stated.lower", "integer"),
     ("{ lower = -3, upper = 3.0 }", "stated.upper", "float"),
     ("{ lower = -3, upper = 3, size = 6 }", "stated.size", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, HEADER + claims_toml(("mask-support", stated, "dd4")), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, HEADER + claims_toml(("mask-support", "{ upper = 3 }", "dd4")), capsys)
-    assert status == 2 and "t.toml: claim c0: field 'stated.lower': missing required field" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "mask-support", HEADER, "dd4", BAD_INPUT,
+    cli=("{ upper = 3 }", "t.toml: claim c0: field 'stated.lower': missing required field"))

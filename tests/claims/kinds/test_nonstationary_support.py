@@ -1,9 +1,8 @@
 """Claim kind `nonstationary-support`: the support of the basic limit function, [l/(m-1), r/(m-1)]
 from the end weights a_l^k, a_r^k when both are nonzero at every (alpha, k) of the set, or
 (object = "mask") the support [l, r] of the masks (the schemes: LEVEL_HEADER in tests/helpers.py)."""
-import pytest
 import sympy
-from helpers import LEVEL_HEADER, assert_input_error, audit_toml, claims_toml, cli_check
+from helpers import LEVEL_HEADER, assert_input_error, audit_toml, bad_input_tests, claims_toml
 
 
 def run(tmp_path, *claims):
@@ -36,7 +35,7 @@ def test_verdicts(tmp_path):
     assert results[7].derived["mask_undefined_at"] == {"alpha": "2*pi/3", "k": 0}
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ("{ upper = 1 }", "stated.lower", "missing"),
     ("{ lower = -1 }", "stated.upper", "missing"),
     ('{ lower = "-pi", upper = 1 }', "stated.lower", "rational"),
@@ -44,19 +43,13 @@ def test_verdicts(tmp_path):
     ('{ lower = -1, upper = 1, object = "basis" }', "stated.object", "expected one of: limit-function, mask"),
     ("{ lower = -1, upper = 1, object = 1 }", "stated.object", "string"),
     ('{ lower = -1, upper = 1, parametrisation = "natural" }', "stated.parametrisation", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, LEVEL_HEADER + claims_toml(("nonstationary-support", stated, "asym")), field, match)
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "nonstationary-support", LEVEL_HEADER, "asym", BAD_INPUT,
+    cli=('{ lower = -1, upper = 1, object = "basis" }', "t.toml: claim c0: field 'stated.object'"))
 
 
 def test_the_scheme_needs_one_parameter(tmp_path):
     err = assert_input_error(tmp_path, LEVEL_HEADER + claims_toml(("nonstationary-support", "{ lower = -1, upper = 1 }",
                                                              "noparam")), "parameters", "none")
     assert err.where.scheme == "noparam"
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, LEVEL_HEADER + claims_toml(("nonstationary-support", '{ lower = -1, upper = 1, object = "basis" }',
-                                                            "asym")), capsys)
-    assert status == 2
-    assert "t.toml: claim c0: field 'stated.object'" in err

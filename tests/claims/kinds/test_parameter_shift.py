@@ -1,8 +1,7 @@
 """Claim kind `parameter-shift`: psi = phi(. + c), c = -tau/(m - 1), tau = a'(1)/m."""
 from fractions import Fraction
 
-import pytest
-from helpers import assert_input_error, audit_toml, claims_toml, cli_check, paper_toml, scheme_toml
+from helpers import audit_toml, bad_input_tests, claims_toml, paper_toml, scheme_toml
 
 HEADER = (paper_toml()
           + scheme_toml("chaikin", symbol="(1 + z)^3/(4*z^2)")
@@ -36,16 +35,12 @@ def test_verdicts(tmp_path):
     assert results[1].derived == {"shift": "1/2"} and results[3].derived == {"shift": "-1"}
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ("{}", "stated.shift", "missing"),
     ('{ shift = "pi" }', "stated.shift", "rational"),
     ("{ shift = 0.5 }", "stated.shift", "float"),
     ("{ shift = 0, tau = 0 }", "stated.tau", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, HEADER + claims_toml(("parameter-shift", stated, "chaikin")), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, HEADER + claims_toml(("parameter-shift", '{ shift = "pi" }', "chaikin")), capsys)
-    assert status == 2 and "t.toml: claim c0: field 'stated.shift'" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "parameter-shift", HEADER, "chaikin", BAD_INPUT,
+    cli=('{ shift = "pi" }', "t.toml: claim c0: field 'stated.shift'"))

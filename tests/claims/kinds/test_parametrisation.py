@@ -5,8 +5,7 @@ ternary [1, 2, 3, 2, 1]/3 from 0: tau = 2, c_k = -2 (1 - 3^-k)/2 = -(1 - 3^-k). 
 sub-mask sums are 3/2 and 1/2 does not even keep constants: no parametrisation of this form."""
 from fractions import Fraction
 
-import pytest
-from helpers import assert_input_error, audit_toml, claims_toml, cli_check, paper_toml, scheme_toml
+from helpers import audit_toml, bad_input_tests, claims_toml, paper_toml, scheme_toml
 
 HEADER = (paper_toml()
           + scheme_toml("chaikin", symbol="(1 + z)^3/(4*z^2)")
@@ -41,19 +40,14 @@ def test_verdicts(tmp_path):
     assert "does not reproduce linear functions" in results[5].correction
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ("{}", "stated.offset", "missing"),
     ('{ offset = "1/2^n" }', "stated.offset", None),                 # n is no variable here
     ('{ offset = "0", level_shift = -1 }', "stated.level_shift", ">= 0"),
     ('{ offset = "0", level_shift = 65 }', "stated.level_shift", "above 64"),
     ('{ offset = "0", level_shift = "1" }', "stated.level_shift", "integer"),
     ('{ offset = "0", shift = 1 }', "stated.shift", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, HEADER + claims_toml(("parametrisation", stated, "chaikin")), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, HEADER + claims_toml(("parametrisation", '{ offset = "0", level_shift = 65 }', "chaikin")),
-                            capsys)
-    assert status == 2 and "t.toml: claim c0: field 'stated.level_shift'" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "parametrisation", HEADER, "chaikin", BAD_INPUT,
+    cli=('{ offset = "0", level_shift = 65 }', "t.toml: claim c0: field 'stated.level_shift'"))

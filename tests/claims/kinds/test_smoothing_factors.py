@@ -1,9 +1,8 @@
 """Claim kind `smoothing-factors`: how often 1 + z + ... + z^(m-1) divides a(z).
 By hand: DD4's symbol is (1 + z)^4 (-1 + 4z - z^2)/(16 z^3) (the 4-point scheme's factorisation;
 -1 + 4z - z^2 is 2 at z = -1), so exactly 4; the ternary (1 + z + z^2)^2/(3 z^2): exactly 2."""
-import pytest
 import sympy
-from helpers import assert_input_error, audit_toml, claims_toml, cli_check, paper_toml, scheme_toml
+from helpers import audit_toml, bad_input_tests, claims_toml, paper_toml, scheme_toml
 
 HEADER = (paper_toml()
           + scheme_toml("dd4", mask="[-1, 0, 9, 16, 9, 0, -1]/16", lowest=-3)
@@ -33,17 +32,13 @@ def test_verdicts(tmp_path):
     assert results[0].derived["smoothing_factors"] == 4
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ("{}", "stated", "exactly one of"),
     ("{ exactly = 4, at_least = 2 }", "stated", "exactly one of"),
     ("{ exactly = -1 }", "stated.exactly", ">= 0"),
     ('{ at_least = "2" }', "stated.at_least", "integer"),
     ("{ exactly = 4, factor = 2 }", "stated.factor", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, HEADER + claims_toml(("smoothing-factors", stated, "dd4")), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, HEADER + claims_toml(("smoothing-factors", "{}", "dd4")), capsys)
-    assert status == 2 and "t.toml: claim c0: field 'stated': give exactly one of" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "smoothing-factors", HEADER, "dd4", BAD_INPUT,
+    cli=("{}", "t.toml: claim c0: field 'stated': give exactly one of"))

@@ -4,8 +4,7 @@ By hand: DD4, residue 0: a_0 = 1; residue 1: (-1 + 9 + 9 - 1)/16 = 1.  Chaikin [
 from 0: residue 0 (a_0, a_3): 1, 1 (a_1, a_4): 1, 2 (a_2): 1.  A lopsided [1, 1, 2]/2 from 0:
 residue 0: (1 + 2)/2 = 3/2, residue 1: 1/2.  Chaikin's a_1 = 2 a/(1 + z) = (1 + z)^2/(2 z^2):
 [1, 2, 1]/2 from -2, sums (1 + 1)/2 = 1 and 2/2 = 1."""
-import pytest
-from helpers import assert_input_error, audit_toml, claims_toml, cli_check, paper_toml, scheme_toml
+from helpers import audit_toml, bad_input_tests, claims_toml, paper_toml, scheme_toml
 
 HEADER = (paper_toml()
           + scheme_toml("dd4", mask="[-1, 0, 9, 16, 9, 0, -1]/16", lowest=-3)
@@ -33,7 +32,7 @@ def test_verdicts(tmp_path):
         "verified", "verified", "verified", "verified", "refuted", "refuted", "verified", "refuted"]
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ("{}", "stated", "give either 'value'"),
     ("{ value = 1, values = [1, 1] }", "stated", "give either 'value'"),
     ("{ values = [1, 1, 1] }", "stated.values", "expected 2 values"),
@@ -41,11 +40,7 @@ def test_verdicts(tmp_path):
     ("{ value = 1.0 }", "stated.value", "float"),
     ('{ values = [1, "pi"] }', "stated.values[1]", "rational"),
     ("{ value = 1, residue = 0 }", "stated.residue", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, HEADER + claims_toml(("submask-sums", stated, "dd4")), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, HEADER + claims_toml(("submask-sums", "{ value = 1.0 }", "dd4")), capsys)
-    assert status == 2 and "t.toml: claim c0: field 'stated.value'" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "submask-sums", HEADER, "dd4", BAD_INPUT,
+    cli=("{ value = 1.0 }", "t.toml: claim c0: field 'stated.value'"))

@@ -2,8 +2,7 @@
 support may be stated.  Sizes and natural supports are derived here from the masks."""
 from fractions import Fraction
 
-import pytest
-from helpers import assert_input_error, audit_toml, claims_toml, cli_check, paper_toml, scheme_toml
+from helpers import audit_toml, bad_input_tests, claims_toml, paper_toml, scheme_toml
 
 CHAIKIN = [Fraction(c, 4) for c in (1, 3, 3, 1)]       # from index -2
 CUBIC = [Fraction(c, 8) for c in (1, 4, 6, 4, 1)]      # from index -2
@@ -58,11 +57,7 @@ def test_verdicts(tmp_path):
     assert "starts at -2" in results[8].correction and "not larger" in results[8].correction
 
 
-def bad(stated, scheme="chaikin"):
-    return paper_toml() + SCHEMES + claims_toml(("support-comparison", stated, scheme))
-
-
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ('{ relation = "smaller" }', "stated.peers", "non-empty array"),
     ('{ peers = "b3", relation = "smaller" }', "stated.peers", "non-empty array"),
     ('{ peers = [], relation = "smaller" }', "stated.peers", "non-empty array"),
@@ -81,12 +76,8 @@ def bad(stated, scheme="chaikin"):
     ('{ peers = [{ scheme = "b3" }], relation = "smaller", peer_upper = "sqrt(2)" }', "stated.peer_upper", "rational"),
     ('{ peers = [{ scheme = "b3" }], relation = "smaller", peer_upper = { approx = "two" } }',
      "stated.peer_upper.approx", None),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, bad(stated), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, bad('{ peers = [{ scheme = "nope" }], relation = "smaller" }'), capsys)
-    assert status == 2
-    assert "t.toml: claim c0: field 'stated.peers[0].scheme'" in err and "unknown scheme" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "support-comparison", paper_toml() + SCHEMES, "chaikin", BAD_INPUT,
+    cli=('{ peers = [{ scheme = "nope" }], relation = "smaller" }', "t.toml: claim c0: field 'stated.peers[0].scheme'",
+         "unknown scheme"))

@@ -2,8 +2,7 @@
 By hand: the linear B-spline (1 + z)^2/(2z): a(1) = 2, a(-1) = 0; the ternary (1 + z + z^2)^2/(3 z^2):
 a(1) = 3 and a(w) = 0 at w = e^(2 pi i/3), e^(4 pi i/3) (roots of 1 + z + z^2); a(z) = 1 + z
 with m = 3 gives a(w) = 1 + w = 1/2 + i sqrt(3)/2, not rational."""
-import pytest
-from helpers import assert_input_error, audit_toml, claims_toml, cli_check, paper_toml, scheme_toml
+from helpers import audit_toml, bad_input_tests, claims_toml, paper_toml, scheme_toml
 
 HEADER = (paper_toml()
           + scheme_toml("hat", symbol="(1 + z)^2/(2*z)")
@@ -28,17 +27,13 @@ def test_verdicts(tmp_path):
     assert results[0].derived["at_one"] == "2"
 
 
-@pytest.mark.parametrize("stated, field, match", [
+BAD_INPUT = [
     ("{}", "stated", "at_one"),
     ('{ at_one = "sqrt(2)" }', "stated.at_one", "rational"),
     ("{ at_roots = 0.0 }", "stated.at_roots", "float"),
     ("{ at_one = 2, difference = -1 }", "stated.difference", None),
     ("{ at_one = 2, at_zero = 0 }", "stated.at_zero", "unknown field"),
-])
-def test_bad_input_names_file_claim_and_field(tmp_path, stated, field, match):
-    assert_input_error(tmp_path, HEADER + claims_toml(("symbol-values", stated, "hat")), field, match)
-
-
-def test_bad_input_exits_2_from_the_cli(tmp_path, capsys):
-    status, err = cli_check(tmp_path, HEADER + claims_toml(("symbol-values", "{}", "hat")), capsys)
-    assert status == 2 and "t.toml: claim c0: field 'stated'" in err
+]
+test_bad_input_names_file_claim_and_field, test_bad_input_exits_2_from_the_cli = bad_input_tests(
+    "symbol-values", HEADER, "hat", BAD_INPUT,
+    cli=("{}", "t.toml: claim c0: field 'stated'"))

@@ -32,36 +32,16 @@ class MaskLengthKind(Kind):           # in a kind module: decorate with @registe
 # --- template end
 
 import re  # noqa: E402  (the template above is the block docs/kinds.md shows)
-import textwrap  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import pytest  # noqa: E402
+from helpers import audit_toml, claim_toml, input_error, paper_toml, scheme_toml, write_toml  # noqa: E402
 
 from verify.claims.base import KINDS  # noqa: E402
-from verify.core.errors import InputError  # noqa: E402
 
 DOC = Path(__file__).resolve().parents[3] / "docs" / "kinds.md"
 
-PAPER = """\
-[paper]
-id = "t"
-title = "T"
-authors = ["A"]
-year = 2000
-source = "t.pdf"
-
-[schemes.cubic]
-arity = 2
-symbol = "(1 + z)^4/(8*z^2)"
-
-[[claims]]
-id = "c"
-kind = "mask-length"
-scheme = "cubic"
-location = "here"
-quote = "q"
-stated = {stated}
-"""
+HEADER = paper_toml("t", "T", "t.pdf") + scheme_toml("cubic", symbol="(1 + z)^4/(8*z^2)")
 
 
 @pytest.fixture(autouse=True)
@@ -70,11 +50,7 @@ def mask_length_kind(monkeypatch):
 
 
 def audit_text(tmp_path, stated: str):
-    from verify.claims.engine import audit
-    from verify.core.loader import load_paper
-    path = tmp_path / "t.toml"
-    path.write_text(textwrap.dedent(PAPER.format(stated=stated)))
-    return audit(load_paper(path)).outcomes[0].result
+    return audit_toml(tmp_path, HEADER + claim_toml("mask-length", stated, "cubic"))[0]
 
 
 def test_the_docs_show_this_template():
@@ -99,10 +75,9 @@ def test_parse_returns_a_frozen_record(tmp_path):
 
     from verify.claims.engine import prepare
     from verify.core.loader import load_paper
-    path = tmp_path / "t.toml"
-    path.write_text(PAPER.format(stated="{ length = 5 }"))
+    path = write_toml(tmp_path, HEADER + claim_toml("mask-length", "{ length = 5 }", "cubic"))
     [item] = prepare(load_paper(path))
-    assert item.stated == MaskLengthStated(5) and item.stated["length"] == 5
+    assert item.stated == MaskLengthStated(5) and item.stated.length == 5
     with pytest.raises(dataclasses.FrozenInstanceError):
         item.stated.length = 6
 
@@ -114,7 +89,5 @@ def test_parse_returns_a_frozen_record(tmp_path):
     pytest.param("{ length = 5, size = 2 }", "stated", "size", id="unknown-field"),
 ])
 def test_bad_input_names_the_claim_and_the_field(tmp_path, stated, field, fragment):
-    with pytest.raises(InputError) as err:
-        audit_text(tmp_path, stated)
-    message = str(err.value)
+    message = str(input_error(tmp_path, HEADER + claim_toml("mask-length", stated, "cubic")))
     assert "claim c" in message and field in message and fragment in message
