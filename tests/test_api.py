@@ -41,12 +41,53 @@ def test_a_family_over_an_interval():
     assert fam.smoothness_range(0).complete
 
 
+def test_bad_types_are_input_errors_naming_the_argument(tmp_path):
+    path = ROOT / "tests" / "render" / "fixture.toml"
+    cases = [
+        (lambda: verify.analyze("1 + z", arity="2"), "arity"),
+        (lambda: verify.analyze("1 + z", arity=None), "arity"),
+        (lambda: verify.analyze("1 + z", arity=2.0), "arity"),
+        (lambda: verify.analyze(None, arity=2), "mask"),
+        (lambda: verify.analyze(5, arity=2), "mask"),
+        (lambda: verify.analyze("1 + z", arity=2, budget="x"), "budget"),
+        (lambda: verify.analyze("1 + z", arity=2, budget=verify.Budget(max_steps=0)), "budget.max_steps"),
+        (lambda: verify.analyze("1 + z", arity=2, budget=verify.Budget(max_class=-1)), "budget.max_class"),
+        (lambda: verify.analyze_family("[w, 1, w]", 2, ["w", "v"]), "parameter"),
+        (lambda: verify.analyze_family("[w, 1, w]", "2", "w"), "arity"),
+        (lambda: verify.analyze_family("[w, 1, v]", 2, "w"), "mask"),
+        (lambda: verify.analyze_family("[w, 1, w]", 2, "w", lowest=10 ** 9), "lowest"),
+        (lambda: verify.audit(5), "paper"),
+        (lambda: verify.audit(None), "paper"),
+        (lambda: verify.audit(path, max_seconds="1"), "max_seconds"),
+    ]
+    for call, field in cases:
+        with pytest.raises(InputError) as err:
+            call()
+        assert err.value.where.field == field, (field, str(err.value))
+        assert str(err.value).startswith("verify.api: ")
+
+
+def test_a_laurent_over_q_t_is_a_family_not_a_mask():
+    import flint
+
+    from verify.core.laurent import QQ_T, Laurent
+    t = flint.fmpq_poly([0, 1])
+    family = Laurent.from_dict({-1: t, 0: 2 - 2 * t, 1: t}, QQ_T)
+    with pytest.raises(InputError, match="analyze_family") as err:
+        verify.analyze(family, arity=2)
+    assert err.value.where.field == "mask"
+    # constant coefficients: the same mask as over Q (the hat function, exactly C^0)
+    half = flint.fmpq(1, 2)
+    constant = Laurent.from_dict({-1: flint.fmpq_poly([half]), 0: flint.fmpq_poly([1]), 1: flint.fmpq_poly([half])}, QQ_T)
+    assert verify.analyze(constant, arity=2).regularity.exact_class == 0
+
+
 @pytest.mark.parametrize("call, field", [
     (lambda: verify.analyze("1 + z", arity=1), "arity"),
     (lambda: verify.analyze([0, 0], arity=2), "mask"),
     (lambda: verify.analyze(["pi"], arity=2), "mask"),
     (lambda: verify.analyze([1, 1], arity=2, scale="x"), "scale"),
-    (lambda: verify.analyze("1 + q", arity=2), "--mask"),
+    (lambda: verify.analyze("1 + q", arity=2), "mask"),
 ])
 def test_bad_input_names_the_argument(call, field):
     with pytest.raises(InputError) as err:

@@ -398,7 +398,7 @@ def test_analyze_family_prints_certified_range(capsys):
 
 @pytest.mark.parametrize("extra, fragment", [
     (["--parameter", "w"], "give --parameter and --interval together"),
-    (["--parameter", "w", "--interval", "(0, pi)"], "rational ends"),
+    (["--parameter", "w", "--interval", "(0, oo)"], "unknown name 'oo'"),
     (["--parameter", "pi", "--interval", "(0, 1)"], "cannot be a parameter name"),
 ])
 def test_analyze_family_bad_input(capsys, extra, fragment):
@@ -416,8 +416,23 @@ def test_analyze_optimum_certifies_the_smoothest_four_point_scheme(capsys):
     rc = main(FOUR_POINT + ["--optimum", "1/16"])
     out = capsys.readouterr().out
     assert rc == 0 and "certified: no w in (0, 1/8) has a larger exponent than w = 1/16" in out
+
+
+
+@pytest.mark.slow          # the optimal-parameter kind and analyze on the same family
+def test_analyze_optimum_names_the_claims_witness(capsys, tmp_path):
+    """One question, one answer: the smoother member analyze names is the claim's correction."""
+    from helpers import audit_toml, claim_toml, scheme_toml
+    text = (paper_toml() + scheme_toml("f", mask="[-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w]", lowest=-3,
+                                       parameters={"w": "(0, 1/8)"})
+            + claim_toml("optimal-parameter", '{ parameter = "w", value = "1/20" }', "f",
+                         'domain = { w = "(0, 1/8)" }'))
+    (result,) = audit_toml(tmp_path, text)
+    assert result.verdict.value == "refuted"
+    witness = re.search(r"w = (\S+) is smoother", result.correction).group(1)
     rc = main(FOUR_POINT + ["--optimum", "1/20"])
-    assert rc == 0 and "not optimal: at w = 1/16" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert rc == 0 and f"not optimal: at w = {witness} " in out and "(certified)" in out
 
 
 @pytest.mark.parametrize("extra, fragment", [
@@ -425,6 +440,7 @@ def test_analyze_optimum_certifies_the_smoothest_four_point_scheme(capsys):
     (["--parameter", "w", "--interval", "(0, 1/8)", "--optimum", "1/2"], "is not a rational number in"),
     (["--parameter", "w", "--interval", "(0, 1/8)", "--optimum", "pi/30"], "is not a rational number in"),
     (["--parameter", "w", "--interval", "(0, 1/8)", "--optimum", "1/"], "--optimum"),
+    (["--parameter", "w", "--interval", "(0, pi/30)", "--optimum", "1/100"], "--optimum needs an interval with rational ends"),
 ])
 def test_analyze_optimum_bad_input(capsys, extra, fragment):
     rc = main(["analyze", "--arity", "2", "--mask", "[w, 1, w]"] + extra)

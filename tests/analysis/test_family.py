@@ -126,3 +126,24 @@ def test_a_family_that_is_not_polynomial_over_q_in_the_parameter():
     fam = FamilyAnalysis(scheme, 2, "w", domain("0", "1"))
     with pytest.raises(ValueError, match="not a polynomial"):
         fam.family
+
+
+def test_irrational_ends_sample_at_rational_points_and_refuse_the_covering():
+    """(0, pi/20): the profile samples rational members inside; the optimality covering, like
+    the optimal-parameter kind, needs rational ends and says so."""
+    four = scheme_from_text(2, "[-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w]", -3, parameter="w")
+    fam = FamilyAnalysis(four, 2, "w", Domain(sympy.Integer(0), sympy.pi / 20, False, False))
+    samples = fam.sample_points()
+    assert samples and all(s.is_Rational and 0 < s < sympy.pi / 20 for s in samples)
+    assert len(fam.profile().points) == len(samples)
+    with pytest.raises(ValueError, match="rational ends"):
+        fam.optimality(sympy.Rational(1, 20))
+
+
+def test_optimality_takes_rioul_exponent_at_p_by_default_and_refuses_the_facades_exponent():
+    four = scheme_from_text(2, "[-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w]", -3, parameter="w")
+    fam = FamilyAnalysis(four, 2, "w", Domain(sympy.Integer(0), sympy.Rational(1, 8), False, False))
+    p = sympy.Rational(1, 16)
+    assert fam.optimality(p).complete          # w = 1/16 is the smoothest 4-point scheme (alpha = 2)
+    with pytest.raises(TypeError, match="HolderExponent"):
+        fam.optimality(p, fam.member(p).regularity.exponent)

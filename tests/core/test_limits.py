@@ -82,3 +82,34 @@ def test_a_limit_whose_first_alarm_is_swallowed_still_stops_the_body():
             while time.monotonic() - start < 5:
                 pass
     assert time.monotonic() - start < 2
+
+
+@pytest.mark.skipif(not time_limits_supported(), reason="POSIX time limits")
+def test_tiny_limits_raise_and_leave_no_timer_behind():
+    """1e-6 s: the repeated alarm must not re-enter the handler faster than it runs."""
+    previous = signal.getsignal(signal.SIGALRM)
+    for _ in range(100):
+        with pytest.raises(TimeLimitExceeded):
+            with time_limit(1e-6):
+                while True:
+                    pass
+        assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
+        assert signal.getsignal(signal.SIGALRM) is previous
+
+
+@pytest.mark.skipif(not time_limits_supported(), reason="POSIX time limits")
+def test_a_tiny_claim_limit_neither_hangs_nor_kills_the_run(tmp_path):
+    """--max-seconds-per-claim 1e-6 (shorter than arming the alarm): every claim inconclusive,
+    naming the option; before the repeating alarm had a floor, this hung or died of SIGALRM."""
+    import json
+    import subprocess
+    import sys
+    from pathlib import Path
+    fixture = Path(__file__).resolve().parents[1] / "render" / "fixture.toml"
+    out = subprocess.run([sys.executable, "-m", "verify", "check", str(fixture), "--quiet", "--json",
+                          str(tmp_path / "v.json"), "--max-seconds-per-claim", "1e-6"],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    claims = json.loads((tmp_path / "v.json").read_text())["papers"][0]["claims"]
+    assert claims and all(c["verdict"] == "inconclusive" and "--max-seconds-per-claim" in " ".join(c["evidence"])
+                          for c in claims), [(c["id"], c["verdict"]) for c in claims]

@@ -38,6 +38,7 @@ from .family_results import (
     Profile,
     ProfilePoint,
     RangeCertificate,
+    SmootherSample,
     WidestRange,
 )
 from .holder import HolderExponent, rioul_lower_bound
@@ -271,12 +272,17 @@ class FamilyAnalysis:
 
     # optimality -------------------------------------------------------------------
     def sample_points(self) -> list[sympy.Rational]:
-        """SAMPLES equally spaced interior points of the range (none without a range)."""
+        """SAMPLES equally spaced interior points of the range, rational (between rational ends
+        inside irrational ones); none without a bounded range."""
         d = self.domain
         if d is None:
             return []
+        lo, hi = rational_ends(d, outward=False)
+        if lo is None or hi is None:
+            return []
+        lo_q, hi_q = _q(lo), _q(hi)
         n = SAMPLES + 1
-        return [d.lower + (d.upper - d.lower) * sympy.Rational(j, n) for j in range(1, n)]
+        return [lo_q + (hi_q - lo_q) * sympy.Rational(j, n) for j in range(1, n)]
 
     def sample_exponent(self, value) -> HolderExponent | None:
         """Rioul's exponent of a member with the sample budget (a lower bound, stability not
@@ -302,11 +308,38 @@ class FamilyAnalysis:
                     points.append(ProfilePoint(v, h, False))
         return Profile(tuple(points))
 
-    def optimality(self, p, h_p: HolderExponent, profile: Profile | None = None) -> OptimalityResult:
-        """Cover the range by pieces where alpha(t) <= alpha(p) = h_p; when the covering does
-        not close, look for a member certified smoother (a special value or an open piece).
-        ``profile`` (from :meth:`profile`) is kept in the result as the record of the samples."""
+    def smoother_sample(self, p, profile: Profile) -> SmootherSample | None:
+        """The profile point certified smoother than p, by the largest Rioul exponent (checked
+        before any covering: a sample is the cheapest counterexample), or None."""
+        at_p = profile.at(p)
+        if at_p is None:
+            return None
+        true_p = self.member(p).regularity.exponent
+        top = true_p.upper if true_p.upper is not None else at_p.exponent.upper
+        better = profile.above(top, self.domain)
+        if not better:
+            return None
+        best = max(better, key=lambda pt: pt.exponent.lower)
+        return SmootherSample(best.value, best.exponent, tuple(b.value for b in better), true_p,
+                              true_p.upper is not None)
+
+    def optimality(self, p, h_p: HolderExponent | None = None, profile: Profile | None = None) -> OptimalityResult:
+        """Cover the range by pieces where alpha(t) <= alpha(p) = h_p (Rioul's exponent at p,
+        by default that of :meth:`profile`); when the covering does not close, look for a member
+        certified smoother (a special value or an open piece).  ``profile`` is kept in the
+        result as the record of the samples.  Needs a range with rational ends."""
         dom = self.domain
+        if dom is None or not (dom.lower.is_Rational and dom.upper.is_Rational):
+            raise ValueError("the optimality covering needs a parameter range with rational ends")
+        if h_p is None:
+            point = (profile or self.profile([p])).at(_q(p))
+            if point is None:
+                raise ValueError(f"{self.parameter} = {p} has no Hoelder exponent (no sum rules or "
+                                 "no smoothing factor)")
+            h_p = point.exponent
+        if not isinstance(h_p, HolderExponent):
+            raise TypeError("h_p is Rioul's exponent at p (a HolderExponent, e.g. "
+                            "profile([p]).at(p).exponent), not the regularity facade's Exponent")
         cover = cover_optimality(self.family, self.m, to_fmpq(_q(p)), h_p, to_fmpq(dom.lower),
                                  to_fmpq(dom.upper), dom.lower_closed, dom.upper_closed)
         smoother = None if cover.complete else smoother_point(self.family, self.m, h_p, cover)

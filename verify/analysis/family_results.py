@@ -143,6 +143,22 @@ class Profile:
 
 
 @dataclass(frozen=True)
+class SmootherSample:
+    """Profile points whose Rioul exponent (a lower bound of their own exponent) is certified
+    above the exponent at p: ``bound`` is the regularity facade's upper bound at p (stable
+    shifts or the stable generator) when there is one (``certain``), else Rioul's at p."""
+    value: sympy.Rational                   # the largest of them
+    exponent: HolderExponent
+    above: tuple[sympy.Rational, ...]       # every such value, in order
+    bound: Any                              # the Exponent at p
+    certain: bool
+
+    def __repr__(self) -> str:
+        return (f"SmootherSample({self.value}: {'certain' if self.certain else 'by Rioul only'}, "
+                f"{len(self.above)} point(s) above)")
+
+
+@dataclass(frozen=True)
 class OptimalityResult:
     """Is Rioul's exponent largest at p over the range?  The covering alpha(t) <= alpha(p)
     piece by piece; the stability of every member (Rioul's exponent is the Hoelder exponent

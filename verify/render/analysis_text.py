@@ -43,12 +43,15 @@ def _family_scheme(arity: int, text: str, lowest: int | None, name: str):
 
 
 def _family(arity: int, text: str, lowest: int | None, name: str, interval: str,
-            budget: Budget) -> FamilyAnalysis:
-    """The family facade of ``--mask`` over ``--interval`` (rational ends)."""
+            budget: Budget, rational: bool = False) -> FamilyAnalysis:
+    """The family facade of ``--mask`` over ``--interval`` (bounded; rational ends for the
+    optimality covering, as the optimal-parameter kind requires)."""
     scheme = _family_scheme(arity, text, lowest, name)
     dom = parse_domain(interval, INTERVAL)
-    if not (dom.lower.is_Rational and dom.upper.is_Rational):
-        raise InputError(INTERVAL, "the interval needs rational ends")
+    if dom.lower.is_infinite or dom.upper.is_infinite:
+        raise InputError(INTERVAL, "the interval needs finite ends")
+    if rational and not (dom.lower.is_Rational and dom.upper.is_Rational):
+        raise InputError(INTERVAL, "--optimum needs an interval with rational ends")
     return FamilyAnalysis(scheme, arity, name, dom, budget)
 
 
@@ -159,7 +162,7 @@ def analyze_text(arity: int, text: str, lowest: int | None, budget: Budget) -> s
 def optimum_text(arity: int, text: str, lowest: int | None, name: str, interval: str,
                  value: str, budget: Budget | None = None) -> str:
     """Is Rioul's Hoelder exponent of the family largest at ``value`` over the interval?"""
-    fam = _family(arity, text, lowest, name, interval, budget or Budget())
+    fam = _family(arity, text, lowest, name, interval, budget or Budget(), rational=True)
     dom = fam.domain
     where = Where("command line", field="--optimum")
     try:
@@ -181,7 +184,17 @@ def optimum_text(arity: int, text: str, lowest: int | None, name: str, interval:
         out.append(f"  at {name} = {t}: " + (interval_text(point.exponent.lower, point.exponent.upper)
                                               if point is not None else
                                               "no Hoelder exponent (no sum rules or no smoothing factor)"))
-    result = fam.optimality(p, h_p)
+    found = fam.smoother_sample(p, profile)      # as the optimal-parameter kind: samples first
+    if found is not None:
+        bound = found.bound
+        out.append(f"  not optimal: at {name} = {found.value} Rioul's exponent is in "
+                   f"{interval_text(found.exponent.lower, found.exponent.upper)}, "
+                   + (f"above the exponent at {name} = {p}, {interval_text(bound.lower, bound.upper)} "
+                      "(certified)" if found.certain else
+                      f"above Rioul's exponent at {name} = {p} only (its true exponent is not "
+                      "bounded by it)"))
+        return "\n".join(out)
+    result = fam.optimality(p, h_p, profile)
     cover = result.covering
     out.append(f"  covering ({cover.factors} smoothing factor(s) for every {name}; exact sign tests): "
                + ("; ".join(f"alpha <= alpha({p}) on [{a}, {b}] by the word {''.join(map(str, w))}"

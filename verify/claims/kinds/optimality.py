@@ -99,16 +99,14 @@ class OptimalParameterKind(Kind):
                             f"stable generator's, {interval_text(true_p.lower, true_p.upper)}")
         # Rioul's exponent is a lower bound of the true one everywhere; at p the true exponent
         # is bounded above by the regularity facade (stable shifts, or the stable generator)
-        top = true_p.upper if true_p.upper is not None else h_p.upper
-        better = profile.above(top, dom)
-        if better:
-            best = max(better, key=lambda pt: pt.exponent.lower)
-            v, h = best.value, best.exponent
+        found = fam.smoother_sample(p, profile)
+        if found is not None:
+            v, h = found.value, found.exponent
             evidence.append(f"certified larger Rioul exponents than the exponent at the claimed value "
-                            f"at {name} = " + ", ".join(str(x.value) for x in better)
+                            f"at {name} = " + ", ".join(str(x) for x in found.above)
                             + f"; the largest at {name} = {v}: {interval_text(h.lower, h.upper)}")
             correction = f"{name} = {v} is smoother"
-            if true_p.upper is not None:
+            if found.certain:
                 evidence.append(f"Rioul's exponent is a lower bound of the Hoelder exponent at {name} = "
                                 f"{v}; the exponent at {name} = {p} is at most "
                                 f"{interval_text(true_p.lower, true_p.upper)}")
