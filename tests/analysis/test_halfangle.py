@@ -148,3 +148,14 @@ def test_ratfun_arithmetic_stays_canonical_and_refuses_zero_denominators():
         RatFun(0).inverse()
     with pytest.raises(AttributeError):
         f.num = t
+
+
+def test_positive_real_roots_are_remembered_and_right():
+    """t^2 - 2 (one positive root sqrt 2) and t^2 + 1 (none), each isolated once per precision."""
+    from verify.analysis import signchart
+    signchart._ROOTS.clear()
+    (r,) = signchart._positive_real_roots((-2, 0, 1), 128)
+    assert r.overlaps(flint.arb(2).sqrt()) and not r.overlaps(flint.arb("1.4142"))
+    assert signchart._positive_real_roots((-2, 0, 1), 128) is signchart._positive_real_roots((-2, 0, 1), 128)
+    assert signchart._positive_real_roots((1, 0, 1), 128) == ()
+    assert len(signchart._ROOTS) == 2

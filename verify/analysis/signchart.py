@@ -128,20 +128,10 @@ class SignChart:
                 self.prec *= 2
 
     def _roots_at_precision(self) -> list[Root]:
-        roots = []
+        roots: list[Root] = []
         for n, fa in enumerate(self.factors):
-            z = flint.fmpz_poly((fa.poly * fa.poly.denom()).numer().coeffs())
-            for r, _m in complex_roots(z):
-                if not r.imag.is_zero():
-                    if r.imag.contains(0):
-                        raise Undecided("a root could not be certified real or complex")
-                    continue
-                x = r.real
-                if x < 0:
-                    continue
-                if not x > 0:
-                    raise Undecided("a root could not be separated from 0")
-                roots.append(Root(x, n))
+            coeffs = tuple(int(c) for c in (fa.poly * fa.poly.denom()).numer().coeffs())
+            roots.extend(Root(x, n) for x in _positive_real_roots(coeffs, self.prec))
         roots.sort(key=lambda r: float(r.t.mid()))
         for a, b in zip(roots, roots[1:]):
             if not a.t < b.t:
@@ -267,6 +257,36 @@ def _rational_between(lo: flint.arb, hi: flint.arb) -> flint.fmpq:
         raise Undecided("two consecutive roots are too close to place a test point")
     return (a + b) / 2
 
+
+
+_ROOTS: dict[tuple[tuple[int, ...], int], tuple[flint.arb, ...]] = {}
+_ROOTS_KEPT = 4096          # the same factors recur across a paper's claims (one scheme's weights)
+
+
+def _positive_real_roots(coeffs: tuple[int, ...], prec: int) -> tuple[flint.arb, ...]:
+    """The positive real roots of an irreducible integer polynomial, certified at ``prec``
+    bits (Undecided when a root is not separated from 0 or from the real axis), remembered per
+    polynomial and precision: arb balls are immutable, so a cached answer is the answer."""
+    key = (coeffs, prec)
+    if key in _ROOTS:
+        return _ROOTS[key]
+    found = []
+    with working_precision(prec):
+        for r, _m in complex_roots(flint.fmpz_poly(list(coeffs))):
+            if not r.imag.is_zero():
+                if r.imag.contains(0):
+                    raise Undecided("a root could not be certified real or complex")
+                continue
+            x = r.real
+            if x < 0:
+                continue
+            if not x > 0:
+                raise Undecided("a root could not be separated from 0")
+            found.append(x)
+    if len(_ROOTS) >= _ROOTS_KEPT:
+        _ROOTS.clear()
+    _ROOTS[key] = tuple(found)
+    return _ROOTS[key]
 
 def rational_inside(lo: flint.arb, hi: flint.arb) -> flint.fmpq | None:
     """A simple rational strictly between two certified balls (None if they overlap)."""
