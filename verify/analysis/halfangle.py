@@ -100,6 +100,7 @@ class HalfAngle:
             raise TypeError(f"the end of the h-range must be exact, got {upper!r}")
         self.upper = upper
         self.upper_closed = upper_closed
+        self._multiple: dict[sympy.Expr, sympy.Expr] = {}    # trig argument -> argument / h
         self.prec = prec
         multiples = set()
         for e in exprs:
@@ -124,11 +125,17 @@ class HalfAngle:
         found = set()
         for f in expr.atoms(sympy.Function):
             if f.func in _TRIG:
-                q = sympy.expand(f.args[0] / self.h)
+                q = self._over_h(f.args[0])
                 if not q.is_Rational:
                     raise NotReducible(f"the argument {f.args[0]} is not a rational multiple of {self.h}")
                 found.add(q)
         return found
+
+    def _over_h(self, argument: sympy.Expr) -> sympy.Expr:
+        """argument / h, expanded once per argument (the same few angles recur in every weight)."""
+        if argument not in self._multiple:
+            self._multiple[argument] = sympy.expand(argument / self.h)
+        return self._multiple[argument]
 
     def ratfun(self, expr: sympy.Expr) -> RatFun:
         """The exact rational function of t equal to expr (NotReducible otherwise)."""
@@ -168,7 +175,7 @@ class HalfAngle:
                 raise ZeroDivisionError(f"division by {e.base}, which is identically zero")
             return base.power(int(e.exp))
         if isinstance(e, sympy.Function) and e.func in _TRIG:
-            j = sympy.expand(e.args[0] / self.h) * self.N
+            j = self._over_h(e.args[0]) * self.N
             value, _ = _trig(_TRIG[e.func], int(j))
             return value
         if isinstance(e, sympy.Abs):
