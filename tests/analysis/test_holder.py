@@ -125,3 +125,54 @@ def test_norm_equal_to_a_spectral_radius_proves_the_jsr_exactly():
     h = holder_exponent(a, 3)
     assert h.jsr.exact == sympy.Rational(23, 48)
     assert sympy.simplify(h.exact_form - (3 - sympy.log(sympy.Rational(23, 48)) / sympy.log(3))) == 0
+
+
+# --- Dubuc-Deslauriers 6- and 8-point: certified enclosures against independent values --
+
+def _float_lower(mats, max_length=8):
+    """The float brute force a user would write: max rho(T_w)^(1/|w|), |w| <= 8 (no proof)."""
+    import itertools
+
+    import numpy as np
+    M = [np.array([[float(t[i, j]) for j in range(t.ncols())] for i in range(t.nrows())]) for t in mats]
+    best = 0.0
+    for length in range(1, max_length + 1):
+        for w in itertools.product(range(len(M)), repeat=length):
+            P = M[w[0]]
+            for e in w[1:]:
+                P = M[e] @ P
+            best = max(best, float(np.max(np.abs(np.linalg.eigvals(P)))) ** (1 / length))
+    return best
+
+
+def _mp_spectral_radius(t, digits=40):
+    """rho(T_0) by mpmath at high precision, from the matrix entries: another route than
+    flint's charpoly root isolation."""
+    import mpmath
+    with mpmath.workdps(digits):
+        A = mpmath.matrix([[mpmath.mpf(int(t[i, j].p)) / int(t[i, j].q) for j in range(t.ncols())]
+                           for i in range(t.nrows())])
+        return max(abs(v) for v in mpmath.eig(A)[0])
+
+
+@pytest.mark.parametrize("n, known", [(3, 2.830), (4, 3.551)])     # Rioul (1992), Table 1
+def test_dubuc_deslauriers_enclosures_contain_independent_values(n, known):
+    import math
+
+    import mpmath
+    from test_polytope import _dd_matrices
+    mats = _dd_matrices(n)
+    enc = jsr_enclosure(mats)
+    assert enc.width <= 1e-9 * float(enc.lower.mid())
+    h = holder.rioul_exponent(2, 2 * n, mats, lambda L: Q(10 ** 6), max_word_length=6)
+    assert h.width <= 1e-9
+    # the float brute-force lower bound of the JSR lies at or below the certified upper end
+    assert _float_lower(mats) <= float(enc.upper.upper()) * (1 + 1e-15)
+    # rho(T_0) (the single product Rioul and Daubechies-Lagarias name), by mpmath: inside
+    rho = _mp_spectral_radius(mats[0])
+    with working_precision(256):
+        exact = flint.arb(mpmath.nstr(rho, 45))
+        slack = flint.arb(10) ** -30          # mpmath's own error at 40 digits is far below
+        assert enc.lower.lower() - slack <= exact <= enc.upper.upper() + slack
+    alpha = (2 * n - 1) - math.log2(float(rho))
+    assert abs(alpha - known) < 1e-3 and h.lower.lower() <= alpha + 1e-12 and alpha - 1e-12 <= h.upper.upper()

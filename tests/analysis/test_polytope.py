@@ -131,3 +131,47 @@ def test_polytope_refuses_a_nonpositive_radius_and_a_zero_vector():
     assert not invariant_polytope(TERNARY, [(0,)], 0)
     zero = flint.fmpq_mat(2, 2, [0, 0, 0, 0])
     assert not invariant_polytope([zero], [(0,)], Q(1, 2))
+
+
+# --- find in floats, certify exactly ----------------------------------------------------
+
+def _dd_matrices(n):
+    """Transition matrices of (1/2) S_2n of the Dubuc-Deslauriers 2n-point scheme, with the
+    mask built here from the Lagrange weights at 1/2 (nodes -n+1..n)."""
+    from verify.analysis.holder import _pieces
+    from verify.core.laurent import Laurent
+    nodes = range(-n + 1, n + 1)
+    coeffs = {0: Fraction(1)}
+    for x in nodes:
+        w = Fraction(1)
+        for y in nodes:
+            if y != x:
+                w *= Fraction(1, 2) - y
+                w /= x - y
+        coeffs[1 - 2 * x] = w
+    return _pieces(Laurent.from_dict(coeffs), 2)[1]
+
+
+def test_float_polytope_is_certified_for_dd8_and_a_perturbed_one_is_rejected():
+    import numpy as np
+
+    from verify.analysis.polysearch import search_polytope
+    mats = _dd_matrices(4)
+    floats = [np.array([[float(t[i, j]) for j in range(t.ncols())] for i in range(t.nrows())]) for t in mats]
+    found = search_polytope(floats, slack=5e-11)
+    r = polytope.dyadic(found.rho * (1 + 1e-10), 48)
+    assert polytope.certify_rounded(mats, found.vertices, r)
+    # the leading eigenvector of T_0 is a vertex on the boundary: pushing it inward breaks
+    # invariance (its image T_0 v / r = (rho / r) v is no longer inside), and so must the check
+    moved = [list(v) for v in found.vertices]
+    moved[0] = [0.9 * x for x in moved[0]]
+    assert not polytope.certify_rounded(mats, moved, r)
+    # and a radius below the spectral radius can never be certified
+    assert not polytope.certify_rounded(mats, found.vertices, polytope.dyadic(found.rho * (1 - 1e-6), 48))
+
+
+def test_represents_accepts_sparse_and_rejects_bad_indices():
+    V = [[Q(1), Q(0)], [Q(0), Q(1)]]
+    assert polytope._represents(V, {1: Q(1, 2)}, [Q(0), Q(1, 2)])
+    assert not polytope._represents(V, {2: Q(1, 2)}, [Q(0), Q(1, 2)])
+    assert not polytope._represents(V, {0: Q(1), 1: Q(1, 2)}, [Q(1), Q(1, 2)])    # sum |c| > 1

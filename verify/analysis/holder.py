@@ -38,9 +38,9 @@ import sympy
 
 from ..core.laurent import Laurent, to_fmpq
 from ..core.precision import complex_roots, exact_ball, interval_text, working_precision
-from .jsr import jsr_lower_bound, transition_matrices, word_product
+from .jsr import jsr_lower_bound, spectral_radius, transition_matrices, word_product
 from .norms import iterated_norm
-from .polytope import all_words, polytope_bound, rational_near
+from .polytope import all_words, float_polytope_bound, polytope_bound, rational_near
 from .symbol import factor_chain, submask_sums
 
 __all__ = ["JSREnclosure", "jsr_enclosure", "HolderExponent", "holder_exponent", "rioul_exponent",
@@ -238,12 +238,35 @@ def jsr_enclosure(mats: list[flint.fmpq_mat], max_word_length: int = 6, max_dept
             lam = flint.fmpq(int(rho_w.p), int(rho_w.q))
             if all(_inf_norm(word_product(mats_b, w)) <= lam for w in all_words(len(mats), len(word))):
                 return JSREnclosure(lower, lower, word, lower_form, lower_form, len(mats) ** len(word), True)
+        if rho_w is None or not rho_w.is_Rational:       # no exact closure: find in floats first
+            found = _float_certified(mats, word, lower, lower_form)
+            if found is not None:
+                return found
         r, is_exact = polytope_bound(mats, word, lower, lower_form, max_programs=max_programs)
         if r is not None:
             upper = lower if is_exact else exact_ball(r)
             return JSREnclosure(lower, upper, word, lower_form if is_exact else None, lower_form, 0, True)
         upper, examined, complete = _branch_and_bound(mats_b, lower, max_depth, max_products, tolerance)
         return JSREnclosure(lower, upper, word, None, lower_form, examined, complete)
+
+
+def _float_certified(mats: list[flint.fmpq_mat], word: tuple[int, ...], lower: flint.arb,
+                     lower_form: sympy.Expr | None) -> JSREnclosure | None:
+    """JSR <= r from a polytope found in floats and certified exactly over Q
+    (:func:`verify.analysis.polytope.float_polytope_bound`); the lower end is the better of
+    the given word and the float search's word, each certified from its exact product."""
+    found = float_polytope_bound(mats)
+    if found is None:
+        return None
+    w, r = found
+    if w != word:
+        radius = spectral_radius(word_product(mats, w)).ball
+        ball = radius if len(w) == 1 else radius ** (flint.arb(1) / len(w))
+        if ball.lower() > lower.upper():
+            form = _eigen_closed_form(word_product(mats, w), radius)
+            word, lower = w, ball
+            lower_form = form ** sympy.Rational(1, len(w)) if form is not None and len(w) > 1 else form
+    return JSREnclosure(lower, exact_ball(r), word, None, lower_form, 0, True)
 
 
 def _exact_log(rho: sympy.Expr, m: int) -> sympy.Expr | None:
@@ -294,6 +317,8 @@ def _norm_bound(enc: JSREnclosure, m: int, norm: Callable[[int], flint.fmpq]) ->
     p = len(enc.word)
     lam_form = sympy.expand(enc.lower_form ** p) if enc.lower_form is not None else None
     lam = to_fmpq(lam_form) if lam_form is not None and lam_form.is_Rational else None
+    if lam is None and enc.upper - enc.lower < enc.lower * flint.arb(1e-9):
+        return enc          # a closed polytope is already this tight: no norm can close it
     for L in range(1, 13):
         if m ** L > 2 ** 20:
             break

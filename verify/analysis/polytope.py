@@ -32,8 +32,8 @@ from ..core.laurent import to_fmpq
 from .jsr import canonical_cycles, spectral_radius, word_product
 from .linprog import min_l1_combination, pivot_columns
 
-__all__ = ["invariant_polytope", "polytope_bound", "all_words", "rational_near",
-           "MAX_VERTEX_BITS", "MAX_PROGRAMS"]
+__all__ = ["invariant_polytope", "polytope_bound", "all_words", "rational_near", "certify_rounded",
+           "float_polytope_bound", "MAX_VERTEX_BITS", "MAX_PROGRAMS"]
 
 ZERO, ONE = flint.fmpq(0), flint.fmpq(1)
 
@@ -62,25 +62,28 @@ def _polytope_norm(vertices: list[list[flint.fmpq]], y: list[flint.fmpq]) -> tup
     return min_l1_combination(vertices, y)
 
 
-def _represents(vertices: list[list[flint.fmpq]], c: Sequence | None, y: list[flint.fmpq]) -> bool:
+def _represents(vertices: list[list[flint.fmpq]], c: Sequence | dict | None, y: list[flint.fmpq]) -> bool:
     """The exact check, independent of any solver: sum_j c_j v_j = y over Q and
     sum_j |c_j| <= 1, i.e. y lies in the absolutely convex hull of the vertices."""
     if c is None or len(c) > len(vertices):
         return False
+    items = c.items() if isinstance(c, dict) else enumerate(c)     # a dict is sparse: {j: c_j}
     try:
-        coeffs = [to_fmpq(v) for v in c]
+        coeffs = [(j, to_fmpq(v)) for j, v in items]
     except TypeError:
         return False
-    if sum((abs(v) for v in coeffs), ZERO) > 1:
+    if any(not (isinstance(j, int) and 0 <= j < len(vertices)) for j, _ in coeffs):
+        return False
+    if sum((abs(v) for _, v in coeffs), ZERO) > 1:
         return False
     for i, target in enumerate(y):
-        if sum((coeffs[j] * vertices[j][i] for j in range(len(coeffs))), ZERO) != target:
+        if sum((v * vertices[j][i] for j, v in coeffs), ZERO) != target:
             return False
     return True
 
 
 def _certified(A: list[flint.fmpq_mat], vertices: list[list[flint.fmpq]],
-               certificate: dict[tuple[int, int], list]) -> bool:
+               certificate: dict[tuple[int, int], Sequence | dict]) -> bool:
     """Re-check a whole invariant-polytope certificate from scratch: the vertices span
     R^n and every image A_k v_i has a stored representation c with sum c_j v_j = A_k v_i
     and sum |c_j| <= 1.  Then P = absconv(vertices) is the unit ball of a norm with
@@ -162,7 +165,7 @@ def invariant_polytope(mats: list[flint.fmpq_mat], words: Sequence[Word], r,
             return False
         vertices.append(list(v))
     A = [t / r for t in mats]
-    certificate: dict[tuple[int, int], list] = {}   # (vertex i, k) -> c, A_k v_i = sum_j c_j v_j
+    certificate: dict[tuple[int, int], Sequence | dict] = {}   # (vertex i, k) -> c, A_k v_i = sum_j c_j v_j
     queue = list(range(len(vertices)))
     programs = 0
     budget = MAX_PROGRAMS if max_programs is None else max_programs
@@ -246,3 +249,85 @@ def _signed_rational_eigenvalue(product: flint.fmpq_mat, modulus) -> flint.fmpq:
             return candidate
     return modulus
 
+
+
+# --- find in floats, certify exactly -------------------------------------------------------
+
+def dyadic(x: float, bits: int) -> flint.fmpq:
+    """x rounded to a multiple of 2^-bits: a short rational, a choice, never a proof."""
+    return flint.fmpq(int(round(x * 2 ** bits)), 2 ** bits)
+
+
+def _basis_combination(vertices: list[list[flint.fmpq]], columns: list[int],
+                       y: list[flint.fmpq]) -> dict[int, flint.fmpq] | None:
+    """The exact c on the float LP's basis columns with sum c_j v_j = y (n of them)."""
+    n = len(y)
+    if len(columns) != n:
+        return None
+    B = flint.fmpq_mat(n, n, [vertices[j][i] for i in range(n) for j in columns])
+    try:
+        c = B.solve(flint.fmpq_mat(n, 1, y)).entries()
+    except ZeroDivisionError:
+        return None
+    return {j: v for j, v in zip(columns, c) if v != 0}
+
+
+def certify_rounded(mats: list[flint.fmpq_mat], float_vertices: list[list[float]], r,
+                    bits: int = 48, max_fallbacks: int = 20) -> bool:
+    """Round float vertices to multiples of 2^-bits and prove exactly over Q that their
+    absolutely convex hull is invariant under every T_k / r, hence JSR <= r.
+
+    Each image's representation is solved exactly on the basis the float LP suggests (or by the
+    exact simplex of :mod:`verify.analysis.linprog`), then the whole certificate is re-checked
+    by :func:`_certified`: the float phase only chooses, it proves nothing."""
+    import numpy as np
+
+    from .polysearch import l1_float
+    r = to_fmpq(r)
+    if not r > 0 or not float_vertices:
+        return False
+    n = mats[0].nrows()
+    V = [[dyadic(x, bits) for x in v] for v in float_vertices]
+    Vf = np.array([[float(x) for x in v] for v in V]).T
+    A = [t / r for t in mats]
+    certificate: dict[tuple[int, int], Sequence | dict] = {}
+    fallbacks = 0
+    for i, v in enumerate(V):
+        column = flint.fmpq_mat(n, 1, v)
+        for k, Ak in enumerate(A):
+            y = (Ak * column).entries()
+            hint = l1_float(Vf, np.array([float(c) for c in y]))
+            c = _basis_combination(V, hint[2], y) if hint is not None else None
+            if c is None or not _represents(V, c, y):
+                fallbacks += 1
+                answer = min_l1_combination(V, y) if fallbacks <= max_fallbacks else None
+                if answer is None:
+                    return False
+                c = {j: x for j, x in enumerate(answer[1]) if x != 0}
+                if not _represents(V, c, y):
+                    return False
+            certificate[(i, k)] = c
+    return _certified(A, V, certificate)
+
+
+def float_polytope_bound(mats: list[flint.fmpq_mat], margins=(1e-10, 5e-10, 1e-8),
+                         max_length: int = 8) -> tuple[Word, flint.fmpq] | None:
+    """(word, r) with JSR <= r proven by a float-found, exactly certified polytope, or None.
+
+    The float search (:mod:`verify.analysis.polysearch`) gives the best word, rho and the
+    polytope; r = rho (1 + margin) rounded up to a short rational, and the rounded polytope
+    must be invariant under T_k / r exactly.  ``word`` only names the product to bound below."""
+    from .polysearch import numpy_available, search_polytope
+    if not numpy_available():
+        return None
+    import numpy as np
+    floats = [np.array([[float(t[i, j]) for j in range(t.ncols())] for i in range(t.nrows())])
+              for t in mats]
+    for margin in margins:
+        found = search_polytope(floats, max_length, slack=margin / 2)
+        if found is None:
+            continue
+        r = dyadic(found.rho * (1 + margin), 48) + flint.fmpq(1, 2 ** 48)
+        if certify_rounded(mats, found.vertices, r):
+            return found.words[0], r
+    return None
