@@ -96,3 +96,104 @@ def test_family_from_a_scheme_file():
     fam = Laurent.from_scheme(scheme, "theta")
     assert fam == weissman_family()
     assert fam.at(q(3, 256)) == scheme.laurent({"theta": sympy.Rational(3, 256)})
+
+
+# --------------------------------------------------------------- the cached root structures
+def fresh_sturm(p, lo, hi):
+    """V(lo) - V(hi) from a Sturm sequence built here, afresh (the roots in (lo, hi])."""
+    g = p.gcd(p.derivative())
+    p = p if g.degree() <= 0 else p // g
+    if p.degree() <= 0:
+        return 0
+    seq = [p, p.derivative()]
+    while not (r := -(seq[-2] % seq[-1])).is_zero():
+        seq.append(r)
+
+    def changes(x):
+        signs = [v > 0 for v in (s(x) for s in seq) if v != 0]
+        return sum(a != b for a, b in zip(signs, signs[1:]))
+    return changes(lo) - changes(hi)
+
+
+def distinct_roots_open(p, lo, hi):
+    """Distinct real roots in (lo, hi) by sympy's count_roots (closed interval), another route."""
+    t = sympy.symbols("t")
+    poly = sympy.Poly([sympy.Rational(int(c.p), int(c.q)) for c in reversed(p.coeffs())], t)
+    to_q = lambda x: sympy.Rational(int(x.p), int(x.q))
+    return poly.count_roots(to_q(lo), to_q(hi)) - (p(lo) == 0) - (p(hi) == 0)
+
+
+GRID = st.builds(lambda k: q(k, 4), st.integers(-8, 8))          # roots and ends on one grid
+POINT = st.one_of(GRID, st.builds(q, st.integers(-40, 40), st.integers(1, 12)))
+
+
+@st.composite
+def polynomials(draw):
+    """c * prod (t - r)^e * extra: roots on the grid (simple and double), plus a random factor."""
+    p = flint.fmpq_poly([draw(st.integers(1, 5)) * draw(st.sampled_from([-1, 1]))])
+    for _ in range(draw(st.integers(0, 4))):
+        p *= (X - draw(GRID)) ** draw(st.integers(1, 3))
+    coeffs = draw(st.lists(st.integers(-6, 6), min_size=1, max_size=5))
+    extra = flint.fmpq_poly(coeffs)
+    return p * extra if not extra.is_zero() else p
+
+
+@settings(max_examples=150, deadline=None)
+@given(polynomials(), st.lists(st.tuples(POINT, POINT).filter(lambda e: e[0] != e[1]), min_size=1, max_size=8))
+def test_cached_answers_equal_fresh_sturm_counts(p, intervals):
+    # several intervals on one cached structure: the later ones answered from refined breakpoints
+    from verify.analysis import families
+    families._ROOTS.clear()
+    for a, b in intervals:
+        lo, hi = min(a, b), max(a, b)
+        assert sturm_count(p, lo, hi) == fresh_sturm(p, lo, hi)
+        inside = distinct_roots_open(p, lo, hi)
+        expected = None if inside else (1 if p((lo + hi) / 2) > 0 else -1)
+        assert sign_on(p, lo, hi) == expected
+        for ok_lo, ok_hi in ((False, False), (True, False), (False, True), (True, True)):
+            # g > 0 on [lo, hi] up to the allowed end zeros, checked directly from the roots
+            g = 1 - p
+            holds = (not inside_roots(g, lo, hi) and g((lo + hi) / 2) > 0
+                     and (g(lo) > 0 or (ok_lo and g(lo) == 0)) and (g(hi) > 0 or (ok_hi and g(hi) == 0)))
+            assert positive_on(g, lo, hi, ok_lo, ok_hi) == holds
+
+
+def inside_roots(g, lo, hi):
+    return False if g.is_zero() else distinct_roots_open(g, lo, hi) > 0
+
+
+def test_roots_at_the_ends_and_double_roots():
+    p = (X - q(1, 4)) ** 2 * (X - 1) * (X * X + 1)
+    assert sign_on(p, q(0), q(1, 2)) is None                 # a double root: no change, but a root
+    assert sign_on(p, q(1, 4), q(1)) == -1                   # roots only at the ends
+    assert sturm_count(p, q(1, 4), q(1)) == fresh_sturm(p, q(1, 4), q(1)) == 1     # (lo, hi]
+    assert sturm_count(p, q(0), q(1, 4)) == 1 and sturm_count(p, q(1, 4), q(1, 2)) == 0
+    assert positive_on(X * (1 - X), q(0), q(1), True, True)
+    assert not positive_on(X * (1 - X), q(0), q(1), True, False)
+
+
+def four_point_family():
+    # [-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w], C^1 for 0 < w < (sqrt 5 - 1)/8 (Dyn-Gregory-Levin 1987)
+    return Laurent.from_dict({-3: -X, -1: q(1, 2) + X, 0: flint.fmpq_poly([1]), 1: q(1, 2) + X,
+                              3: -X}, QQ_T)
+
+
+def test_four_point_c1_range_certificate_unchanged():
+    r = certify_smoothness_range(four_point_family(), 2, 1, q(0), q(19, 100), True, True)
+    # the pieces of the previous implementation (a Sturm sequence built for every question)
+    assert r.certified == [(q(0), q(19, 200), 2), (q(19, 200), q(57, 400), 2), (q(57, 400), q(133, 800), 4),
+                           (q(133, 800), q(57, 320), 7), (q(57, 320), q(2299, 12800), 8),
+                           (q(2299, 12800), q(4617, 25600), 8), (q(4617, 25600), q(9253, 51200), 8),
+                           (q(9253, 51200), q(741, 4096), 8)]
+    assert r.intervals_examined == 121 and len(r.failed) == 53
+    ends = [(a, b) for a, b, _ in r.failed]
+    assert ends[0][0] == q(741, 4096) and ends[-1][1] == q(19, 100)
+    assert all(x[1] == y[0] for x, y in zip(ends, ends[1:]))                   # they tile the rest
+    # textbook facts: it covers Dyn-Gregory-Levin's C^1 range and stays below the true
+    # C^1 limit w* ~ 0.19273 (Hechler-Moessner-Reif 2009)
+    (_, top), = r.merged()
+    assert top ** 2 * 64 + top * 16 > 4 and float(top) < 0.1927        # top > (sqrt 5 - 1)/8
+    for lo, hi, L in r.certified:                  # exact norms of the member at each piece's middle
+        mid = (lo + hi) / 2
+        member = difference_mask(four_point_family().at(mid), 2, 2) / 2
+        assert iterated_norm(member, 2, L).value < 1
