@@ -239,7 +239,7 @@ def jsr_enclosure(mats: list[flint.fmpq_mat], max_word_length: int = 6, max_dept
             if all(_inf_norm(word_product(mats_b, w)) <= lam for w in all_words(len(mats), len(word))):
                 return JSREnclosure(lower, lower, word, lower_form, lower_form, len(mats) ** len(word), True)
         if rho_w is None or not rho_w.is_Rational:       # no exact closure: find in floats first
-            found = _float_certified(mats, word, lower, lower_form)
+            found = _float_certified(mats, word, lower, lower_form, max_word_length)
             if found is not None:
                 return found
         r, is_exact = polytope_bound(mats, word, lower, lower_form, max_programs=max_programs)
@@ -251,11 +251,11 @@ def jsr_enclosure(mats: list[flint.fmpq_mat], max_word_length: int = 6, max_dept
 
 
 def _float_certified(mats: list[flint.fmpq_mat], word: tuple[int, ...], lower: flint.arb,
-                     lower_form: sympy.Expr | None) -> JSREnclosure | None:
+                     lower_form: sympy.Expr | None, max_word_length: int) -> JSREnclosure | None:
     """JSR <= r from a polytope found in floats and certified exactly over Q
     (:func:`verify.analysis.polytope.float_polytope_bound`); the lower end is the better of
     the given word and the float search's word, each certified from its exact product."""
-    found = float_polytope_bound(mats)
+    found = float_polytope_bound(mats, max_length=max_word_length)     # the budget's word length
     if found is None:
         return None
     w, r = found
