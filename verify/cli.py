@@ -77,6 +77,10 @@ def build_parser() -> argparse.ArgumentParser:
     check.add_argument("--no-timing", action="store_true",
                        help="leave 'seconds' out of the JSON (byte-identical reruns)")
     check.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks")
+    check.add_argument("--jobs", type=int, default=1, metavar="N",
+                       help="check the claims in N worker processes (default 1); the outputs "
+                            "are the same as with 1, in the same order (progress lines come "
+                            "as claims finish)")
     _add_budget(check)
     check.add_argument("--max-seconds-per-claim", type=float, default=120.0, metavar="S",
                        help="wall-clock limit of one claim; a claim that reaches it is "
@@ -153,6 +157,39 @@ def _progress(quiet, paper, done, total):
         print(f"  [{done + n:>{width}}/{total}] {paper.id} {claim.id:<32} "
               f"{result.verdict.value:<12} ({seconds:.2f} s)", file=sys.stderr, flush=True)
     return report
+
+
+def _pool_progress(quiet, total):
+    """--jobs N: one stderr line per claim as it finishes, numbered in order of finishing."""
+    if quiet:
+        return None
+    width, finished = len(str(total)), [0]
+
+    def report(paper, claim, result, seconds):
+        finished[0] += 1
+        print(f"  [{finished[0]:>{width}}/{total}] {paper.id} {claim.id:<32} "
+              f"{result.verdict.value:<12} ({seconds:.2f} s)", file=sys.stderr, flush=True)
+    return report
+
+
+def _run_audits(args, files, papers, budget) -> list:
+    """The audits of the papers: one by one (--jobs 1), or their claims in a process pool."""
+    from .claims.engine import audit, audit_parallel
+    total = sum(len(p.claims) for p in papers)
+    if args.jobs > 1:
+        if not args.quiet:
+            for paper in papers:
+                print(f"{paper.file}: {len(paper.claims)} claims", file=sys.stderr, flush=True)
+        return audit_parallel(papers, files, args.jobs, budget, _pool_progress(args.quiet, total),
+                              debug=args.debug, max_seconds=args.max_seconds_per_claim)
+    audits, done = [], 0
+    for paper in papers:
+        if not args.quiet:
+            print(f"{paper.file}: {len(paper.claims)} claims", file=sys.stderr, flush=True)
+        audits.append(audit(paper, budget, _progress(args.quiet, paper, done, total),
+                            debug=args.debug, max_seconds=args.max_seconds_per_claim))
+        done += len(paper.claims)
+    return audits
 
 
 def _compare_baseline(current: dict[str, str], baseline: dict[str, str]) -> list[str]:
@@ -234,13 +271,13 @@ def _gate(args, doc, baseline) -> int:
 
 
 def cmd_check(args) -> int:
-    from .claims.engine import audit
     from .core.errors import InputError, Where
     from .core.loader import load_paper
     from .render.json_out import document
 
     budget = _budget(args)
-    papers = [load_paper(f) for f in _scheme_files(args.paths)]    # all input errors before any work
+    files = _scheme_files(args.paths)
+    papers = [load_paper(f) for f in files]    # all input errors before any work
     if args.strict:
         _refuse_undeclared_departures(papers)
     if args.pdf and not args.latex:
@@ -248,13 +285,7 @@ def cmd_check(args) -> int:
     baseline = None
     if args.baseline and not args.update_baseline:       # a bad baseline is bad input: before any work
         baseline = _read_baseline(Path(args.baseline))
-    audits, done, total = [], 0, sum(len(p.claims) for p in papers)
-    for paper in papers:
-        if not args.quiet:
-            print(f"{paper.file}: {len(paper.claims)} claims", file=sys.stderr, flush=True)
-        audits.append(audit(paper, budget, _progress(args.quiet, paper, done, total),
-                            debug=args.debug, max_seconds=args.max_seconds_per_claim))
-        done += len(paper.claims)
+    audits = _run_audits(args, files, papers, budget)
     doc = document(audits, budget, timing=not args.no_timing,
                    max_seconds_per_claim=args.max_seconds_per_claim)
     counts = doc["summary"]["verdicts"]
@@ -328,6 +359,9 @@ def main(argv=None) -> int:
             or getattr(args, "max_class", 0) < 0:
         print("subdivision-verify: --max-steps and --max-word-length must be >= 1, "
               "--max-class >= 0", file=sys.stderr)
+        return EXIT_INPUT
+    if getattr(args, "jobs", 1) < 1:
+        print("subdivision-verify: --jobs must be >= 1", file=sys.stderr)
         return EXIT_INPUT
     if not getattr(args, "max_seconds_per_claim", 1) > 0:       # also rejects nan
         print("subdivision-verify: --max-seconds-per-claim must be > 0", file=sys.stderr)
