@@ -194,7 +194,14 @@ def optimum_text(arity: int, text: str, lowest: int | None, name: str, interval:
                       f"above Rioul's exponent at {name} = {p} only (its true exponent is not "
                       "bounded by it)"))
         return "\n".join(out)
-    result = fam.optimality(p, h_p, profile)
+    out += _covering_lines(fam, fam.optimality(p, h_p, profile), name, dom, p)
+    return "\n".join(out)
+
+
+
+def _covering_lines(fam: FamilyAnalysis, result, name: str, dom, p) -> list[str]:
+    """The optimality covering of the range and what follows from it, as analyze prints it."""
+    out: list[str] = []
     cover = result.covering
     out.append(f"  covering ({cover.factors} smoothing factor(s) for every {name}; exact sign tests): "
                + ("; ".join(f"alpha <= alpha({p}) on [{a}, {b}] by the word {''.join(map(str, w))}"
@@ -207,7 +214,7 @@ def optimum_text(arity: int, text: str, lowest: int | None, name: str, interval:
         out.append(f"  certified: no {name} in {dom} has a larger exponent than {name} = {p}"
                    + ("" if result.stability.stable else f" (Rioul's exponent: {STABLE_SHIFTS_MISSING})"))
         out.extend("  " + line for line in result.stability.lines)
-        return "\n".join(out)
+        return out
     if result.smoother is not None:
         t, h = result.smoother
         true_p = result.exponent_at_p
@@ -222,4 +229,4 @@ def optimum_text(arity: int, text: str, lowest: int | None, name: str, interval:
         out.append("  not decided: pieces not covered: "
                    + ", ".join(f"[{a}, {b}]" for a, b, _ in cover.failed[:6])
                    + (" ..." if len(cover.failed) > 6 else ""))
-    return "\n".join(out)
+    return out
