@@ -152,10 +152,18 @@ def test_mixed_rings_promote_q_to_q_t(a, b, t):
 
 @given(family, st.integers(2, 4), point)
 def test_division_over_q_t_evaluates_to_division_over_q(a, m, t):
+    """The division identity evaluates; an exact division stays exact.  (The remainders need
+    not agree: a Laurent remainder depends on the lowest power, which evaluation can raise,
+    e.g. t + z at t = 0 is z: quotient 1, remainder t - 1 over Q[t], but 0 and z over Q.)"""
     quotient, remainder = a.divmod_cyclic(m)
     assert quotient * Laurent.cyclic(m) + remainder == a
-    q_t, r_t = a.at(t).divmod_cyclic(m)
-    assert quotient.at(t) == q_t and remainder.at(t) == r_t
+    assert quotient.at(t) * Laurent.cyclic(m) + remainder.at(t) == a.at(t)
+    if remainder.is_zero():
+        q_t, r_t = a.at(t).divmod_cyclic(m)
+        assert r_t.is_zero() and q_t == quotient.at(t)
+    c = a * Laurent.cyclic(m)                  # a multiple divides exactly, before and after
+    q_c, r_c = c.divmod_cyclic(m)
+    assert r_c.is_zero() and q_c == a and c.at(t).divmod_cyclic(m)[1].is_zero()
 
 
 @given(family, family)

@@ -179,6 +179,9 @@ def _max_column(s: np.ndarray) -> int:
     return sum(int(x) << (_BITS * k) for k, x in enumerate(s[:, rows[0]]))
 
 
+_MAX_NUMPY_WIDTH = 256      # limbs * J of one int64 block (Ko at L = 14: 5 * 3; 2^100 masks: 52 * 29)
+
+
 def _class_sums(p: list[int], m: int, steps: int) -> tuple[int, bytes, int]:
     """(max, packed records, record width) of sum_j |p^[L]_{i + m^L j}| over i < m^L."""
     d = len(p) - 1
@@ -188,8 +191,10 @@ def _class_sums(p: list[int], m: int, steps: int) -> tuple[int, bytes, int]:
     # ||A_e x||_1 <= sigma ||x||_1: every coefficient and class sum of p^[L] is <= sigma^L
     sigma = max(sum(abs(row[t]) for row in a) for a in mats for t in range(size))
     limbs = _limbs_for(sigma ** steps)
-    if size * limbs >= 1 << 14 or m ** steps * size <= _SMALL:   # int64 sums could overflow,
-        return _sums_by_product(p, m, steps, limbs)              # or too small for numpy
+    # int64 sums could overflow, too small for numpy, or a block so wide that the (limbs J)^2
+    # int64 products lose to flint's product (measured: J = 29 with 52 limbs, 200x slower)
+    if size * limbs >= 1 << 14 or m ** steps * size <= _SMALL or size * limbs > _MAX_NUMPY_WIDTH:
+        return _sums_by_product(p, m, steps, limbs)
     prefix = steps
     while prefix > 1 and m ** prefix * size > _CHUNK:
         prefix -= 1
