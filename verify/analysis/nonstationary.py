@@ -65,8 +65,8 @@ class LevelAnalysis:
         self.parameter = scheme.parameters[parameter or names[0]]
         self.alpha = self.parameter.symbol
         self.mask = dict(scheme.mask)
-        self.mask_h = {i: self.to_h(c) for i, c in scheme.mask.items()}
         self._cache: dict[tuple, Any] = {}
+        self.mask_h = {i: self.to_h(c) for i, c in scheme.mask.items()}
 
     def __repr__(self) -> str:
         return (f"LevelAnalysis({self.scheme.key!r}, m={self.m}, {len(self.mask)} weights in "
@@ -82,6 +82,9 @@ class LevelAnalysis:
         """Substitute alpha = m^k h; alpha and k disappear when expr depends on alpha/m^k.
         A trigonometric function of q h + c (c a constant) is expanded by the addition
         theorem, so that sqrt(2) sin(h + pi/4) becomes sin h + cos h exactly."""
+        return self._cached(("to_h", expr), lambda: self._to_h(expr))
+
+    def _to_h(self, expr: sympy.Expr) -> sympy.Expr:
         e = expr.subs(self.alpha, H * sympy.Integer(self.m) ** self.k)
         e = sympy.powsimp(sympy.expand_power_exp(e), force=True)
         return split_shifts(e)
