@@ -7,12 +7,11 @@ rationals and certifies over Q; a wrong float answer can only make that certific
 Guglielmi-Protasov (Found. Comput. Math. 13 (2013)): the orbit of the leading eigenvectors of
 the spectrum-maximising products under A_k = T_k / rho, pruned of the points inside the
 absolutely convex hull of the others, is an invariant polytope when the products are dominant.
-Membership is the program min sum |c_j| s.t. V c = y (scipy's HiGHS when installed, else the
-small dense two-phase simplex below).
+Membership is the program min sum |c_j| s.t. V c = y, solved by the small dense two-phase
+simplex below (its optimal basis is the hint for the exact solve).
 """
 from __future__ import annotations
 
-import functools
 import itertools
 from dataclasses import dataclass
 
@@ -124,25 +123,10 @@ def _prune(vertices, fixed: int):
 def l1_float(V, y, tol: float = 1e-12):
     """(min sum |c_j|, c, basis) with V c = y in floats, or None when infeasible; basis lists
     the columns of V that the optimal basis uses (a hint for the exact solve)."""
-    import numpy as np
-    linprog = _scipy_linprog()
-    n, N = V.shape
-    if linprog is not None:
-        res = linprog(np.ones(2 * N), A_eq=np.hstack([V, -V]), b_eq=y, bounds=(0, None), method="highs")
-        if res.status != 0:
-            return None
-        c = res.x[:N] - res.x[N:]
-        return float(np.sum(np.abs(c))), c, [j for j in range(N) if abs(c[j]) > tol]
+    # one solver everywhere: the answer must not depend on what else is installed (scipy's
+    # HiGHS, tried, returns interior points of degenerate optima, not the n-column basis the
+    # exact solve needs, so its certificates failed: DD10 fell back to a 0.063-wide enclosure)
     return _two_phase(V, y, tol)
-
-
-@functools.lru_cache(maxsize=1)
-def _scipy_linprog():
-    try:
-        from scipy.optimize import linprog
-    except ImportError:
-        return None
-    return linprog
 
 
 def _pivot(T, basis, i, j):
