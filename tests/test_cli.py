@@ -456,3 +456,10 @@ def test_analyze_family_names_a_value_where_the_class_fails(capsys):
     witness = next(line for line in out.splitlines() if "not C^1 at" in line)
     w = Fraction(witness.split("not C^1 at ")[1].split(":")[0])
     assert Fraction(19273, 100000) < w < Fraction(1, 4)       # C^1 range (Hechler et al. 2009)
+
+
+def test_a_mask_that_starts_with_a_minus_is_written_with_equals(capsys):
+    """argparse reads '-(...' after --mask as an option; --mask=... is the documented way."""
+    rc = main(["analyze", "--arity", "2", "--mask=-(1 + z)^2/(2*z)*(-1)"])
+    out = capsys.readouterr().out
+    assert rc == 0 and "[1/2, 1, 1/2]" in out

@@ -98,7 +98,8 @@ def build_parser() -> argparse.ArgumentParser:
     analyze.add_argument("--arity", type=int, required=True, metavar="M", help="arity m >= 2")
     analyze.add_argument("--mask", required=True, metavar="EXPR",
                          help="a coefficient list such as \"[1, 3, 3, 1]/4\" (with --lowest) "
-                              "or a Laurent polynomial in z")
+                              "or a Laurent polynomial in z; one that starts with '-' is written "
+                              "--mask=\"-z^-1 + ...\"")
     analyze.add_argument("--lowest", type=int, metavar="I",
                          help="index of the first coefficient of a list (default: centred)")
     analyze.add_argument("--parameter", metavar="NAME",
