@@ -31,7 +31,9 @@ def holder_lines(h: HolderExponent, name: str) -> list[str]:
         out.append(f"{name}: an invariant polytope (exact rational simplex) proves rho = {enc.exact} "
                    f"exactly; Rioul's alpha = {h.exact_form} = {h.lower}")
     else:
-        how = ("an invariant polytope (exact rational simplex)" if enc.complete and enc.products_examined == 0
+        how = ("an invariant polytope found in floats, its vertices rounded to rationals and its "
+               "invariance proved exactly over Q" if enc.found_in_floats
+               else "an invariant polytope (exact rational simplex)" if enc.complete and enc.products_examined == 0
                else f"branch and bound over {enc.products_examined} products"
                + ("" if enc.complete else " (stopped by the budget)"))
         out.append(f"{name}: rho <= {decimal_bounds(enc.upper)[1]} by {how}; Rioul's alpha in "

@@ -56,6 +56,7 @@ class JSREnclosure:
     lower_form: sympy.Expr | None     # closed form of the lower bound rho(T_w)^(1/|w|)
     products_examined: int
     complete: bool                    # the branch and bound ran to the end
+    found_in_floats: bool = False     # the upper bound's polytope was found in floats (proved exactly)
 
     @property
     def width(self) -> float:
@@ -266,7 +267,7 @@ def _float_certified(mats: list[flint.fmpq_mat], word: tuple[int, ...], lower: f
             form = _eigen_closed_form(word_product(mats, w), radius)
             word, lower = w, ball
             lower_form = form ** sympy.Rational(1, len(w)) if form is not None and len(w) > 1 else form
-    return JSREnclosure(lower, exact_ball(r), word, None, lower_form, 0, True)
+    return JSREnclosure(lower, exact_ball(r), word, None, lower_form, 0, True, found_in_floats=True)
 
 
 def _exact_log(rho: sympy.Expr, m: int) -> sympy.Expr | None:
@@ -325,11 +326,11 @@ def _norm_bound(enc: JSREnclosure, m: int, norm: Callable[[int], flint.fmpq]) ->
         value = norm(L)
         if lam is not None and L % p == 0 and value == lam ** (L // p):
             # rho(T_w)^(1/p) <= rho <= ||S^L||^(1/L) = rho(T_w)^(1/p): exact
-            return replace(enc, upper=enc.lower, exact=enc.lower_form)
+            return replace(enc, upper=enc.lower, exact=enc.lower_form, found_in_floats=False)
         bound = exact_ball(value) ** (flint.arb(1) / L)
         if bound.upper() < best.upper():
             best = flint.arb(bound.upper())
-    return replace(enc, upper=best)
+    return replace(enc, upper=best, found_in_floats=False)
 
 
 def rioul_exponent(m: int, n: int, matrices: list[flint.fmpq_mat], norm: Callable[[int], flint.fmpq],
