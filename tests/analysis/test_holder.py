@@ -176,3 +176,17 @@ def test_dubuc_deslauriers_enclosures_contain_independent_values(n, known):
         assert enc.lower.lower() - slack <= exact <= enc.upper.upper() + slack
     alpha = (2 * n - 1) - math.log2(float(rho))
     assert abs(alpha - known) < 1e-3 and h.lower.lower() <= alpha + 1e-12 and alpha - 1e-12 <= h.upper.upper()
+
+
+def test_the_evidence_says_a_polytope_was_found_in_floats():
+    """DD8 (rho irrational): the bound's proof is named for what it is."""
+    from test_polytope import _dd_matrices
+
+    from verify.analysis.derivations import holder_lines
+    mats = _dd_matrices(4)
+    h = holder.rioul_exponent(2, 8, mats, lambda L: Q(10 ** 6), max_word_length=6)
+    assert h.jsr.found_in_floats
+    assert any("found in floats" in line and "proved exactly over Q" in line for line in holder_lines(h, "a"))
+    # a rational rho closes without the float search: not so named
+    dd4 = holder.holder_exponent(Laurent.from_coeffs([-1, 0, 9, 16, 9, 0, -1], -3) / 16, 2)
+    assert not dd4.jsr.found_in_floats

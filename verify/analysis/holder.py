@@ -330,6 +330,8 @@ def _norm_bound(enc: JSREnclosure, m: int, norm: Callable[[int], flint.fmpq]) ->
         bound = exact_ball(value) ** (flint.arb(1) / L)
         if bound.upper() < best.upper():
             best = flint.arb(bound.upper())
+    if best is enc.upper:
+        return enc
     return replace(enc, upper=best, found_in_floats=False)
 
 
