@@ -3,7 +3,9 @@ import flint
 import pytest
 import sympy
 
-from verify.analysis.halfangle import HalfAngle, NotReducible, SignChart, Undecided
+from verify.analysis.halfangle import HalfAngle
+from verify.analysis.ratfun import NotReducible, Undecided
+from verify.analysis.signchart import SignChart
 
 h = sympy.Symbol("h", positive=True)
 

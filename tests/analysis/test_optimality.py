@@ -133,8 +133,10 @@ def test_large_transition_matrices_are_refused_with_the_reason(monkeypatch):
 def test_families_with_many_factors_are_not_capped():
     """(1+z)^13 (1-w) z + (1+z)^15 w/4, over 2^12: 13 factors for every w, 15 at w = 1, where
     the mask is the B-spline of degree 14 (exponent 14 > the exponent 12 at w = 0)."""
-    from verify.render.analysis_text import parse_family
-    fam = parse_family("(1 + z)^13/2^12*((1 - w)*z + w*(1 + z)^2/4)", None, "w")
+    from verify.core.laurent import Laurent
+    from verify.core.loader import scheme_from_text
+    fam = Laurent.from_scheme(scheme_from_text(2, "(1 + z)^13/2^12*((1 - w)*z + w*(1 + z)^2/4)",
+                                               parameter="w"), "w")
     n, stage = generic_factors(fam, 2)
     assert n == 13 and special_points(stage, 2, q(0), q(1))[0] == [q(1)]
     h = exponent_at(fam, 2, q(0))

@@ -37,11 +37,10 @@ import sympy
 from ..core.laurent import to_fmpq
 from ..core.precision import exact_ball, working_precision
 from .arbeval import arb_from_sympy
-from .ratfun import MAX_PREC, NotReducible, RatFun, Undecided, unit_power
-from .signchart import MAX_MULTIPLE, Location, SignChart, rational_inside
+from .ratfun import NotReducible, RatFun, unit_power
+from .signchart import MAX_MULTIPLE, SignChart
 
-__all__ = ["NotReducible", "Undecided", "RatFun", "HalfAngle", "Cell", "SignProfile",
-           "SignChart", "Location", "arb_from_sympy", "rational_inside", "MAX_PREC"]
+__all__ = ["HalfAngle", "Cell", "SignProfile"]
 
 
 def _trig(name: str, j: int) -> tuple[RatFun, flint.fmpq_poly | None]:

@@ -18,9 +18,9 @@ import sympy
 
 from ..core.precision import working_precision
 from ..core.scheme import Domain
-from .arbeval import exact_binary
+from .arbeval import arb_from_sympy, exact_binary
 from .exacttext import domain_text, exact_text, interval_text, over_text
-from .halfangle import MAX_PREC, Undecided, arb_from_sympy
+from .ratfun import MAX_PREC, Undecided
 
 __all__ = ["H", "HSet", "compare_exact", "inner_span", "split_shifts"]
 

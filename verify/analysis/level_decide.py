@@ -1,7 +1,7 @@
 """The decision of a relation (or of finiteness) over the exact set of h = alpha/m^k.
 
 :func:`judge` runs over S itself: levels k = kmin..K-1 one by one, each level interval with
-its exact ends placed on the :class:`~verify.analysis.halfangle.SignChart` of lhs - rhs, and
+its exact ends placed on the :class:`~verify.analysis.signchart.SignChart` of lhs - rhs, and
 one interval (0, b/m^K] that contains every higher level and lies below the first zero or
 pole (so one exact sign decides all of it).  A closed end is decided exactly (an endpoint that
 is a zero is recognised exactly), a point where lhs or rhs is undefined (a pole) is a point
@@ -19,12 +19,14 @@ import flint
 import sympy
 
 from ..core.precision import working_precision
-from .arbeval import NotEvaluable, arb_value
+from .arbeval import NotEvaluable, arb_from_sympy, arb_value
 from .exacttext import domain_text, exact_text, interval_ball, interval_text, short_decimal_inside, span_text
-from .halfangle import MAX_PREC, HalfAngle, SignChart, Undecided, arb_from_sympy
+from .halfangle import HalfAngle
 from .hset import H, HSet, inner_span
 from .level_failures import Failure, describe_failure
 from .level_results import Decision
+from .ratfun import MAX_PREC, Undecided
+from .signchart import SignChart
 
 __all__ = ["judge", "decide_exact", "decide_boxes", "relation_holds", "certainly",
            "MAX_BISECTIONS", "MAX_LEVELS", "MAX_REGIONS"]

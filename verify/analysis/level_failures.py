@@ -16,7 +16,7 @@ import flint
 import sympy
 
 from ..core.precision import complex_roots, exact_ball, working_precision
-from .arbeval import exact_binary
+from .arbeval import arb_from_sympy, exact_binary
 from .exacttext import (
     domain_text,
     exact_text,
@@ -25,8 +25,10 @@ from .exacttext import (
     round_decimal,
     short_decimal_inside,
 )
-from .halfangle import MAX_PREC, HalfAngle, SignChart, Undecided, arb_from_sympy, rational_inside
+from .halfangle import HalfAngle
 from .hset import HSet
+from .ratfun import MAX_PREC, Undecided
+from .signchart import SignChart, rational_inside
 
 __all__ = ["Failure", "Angle", "root_angle", "cell_point", "describe_failure"]
 

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from ..core.laurent import Laurent
 from ..core.scheme import Domain
-from .halfangle import NotReducible, Undecided
+from .ratfun import NotReducible, Undecided
 from .stationary import Budget, StationaryAnalysis
 
 if TYPE_CHECKING:

@@ -38,11 +38,13 @@ from ..core.precision import working_precision
 from ..core.scheme import Domain, Scheme
 from .arbeval import arb_value
 from .exacttext import domain_text, exact_text
-from .halfangle import HalfAngle, NotReducible, RatFun, SignChart, Undecided
+from .halfangle import HalfAngle
 from .hset import H, HSet, split_shifts
 from .level_decide import decide_boxes, decide_exact, judge
 from .level_results import RELATIONS, Decision, DifferenceMasks, FactorDecision, MaskSupport, NoLimit, Rate
 from .level_smoothness import SmoothnessArgument, smoothness_argument
+from .ratfun import NotReducible, RatFun, Undecided
+from .signchart import SignChart
 from .subdivide import max_difference, subdivide
 
 __all__ = ["LevelAnalysis", "Decision", "Rate", "HSet", "RELATIONS", "NoLimit", "DifferenceMasks",

@@ -38,16 +38,15 @@ import sympy
 
 from ..core.precision import decimal_bounds, interval_text
 from .derivations import describe_test, holder_lines
-from .holder import HolderExponent, rioul_lower_bound
+from .holder import HolderExponent
 from .reproduction import LimitReproduction, limit_reproduction
 from .stability import ShiftStability, StableGenerator, shift_stability, stable_generator
 
 if TYPE_CHECKING:
     from .stationary import StationaryAnalysis
 
-# rioul_lower_bound is defined in holder.py; this was its home, so it is re-exported here
 __all__ = ["Regularity", "ClassDecision", "Exponent", "Approximation", "family_stability",
-           "rioul_lower_bound", "DGL", "DYN_LEVIN", "STABLE_NECESSARY", "RIOUL"]
+           "DGL", "DYN_LEVIN", "STABLE_NECESSARY", "RIOUL"]
 
 DGL = ("S_a converges iff (1/m) S_1 is contractive (Dyn, Gregory and Levin, Constr. Approx. 7 "
        "(1991); no stability assumption)")

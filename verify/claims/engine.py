@@ -232,10 +232,6 @@ def assemble(paper: Paper, outcomes: list[ClaimOutcome], facts: tuple[dict, ...]
     return PaperAudit(paper, tuple(outcomes), facts)
 
 
-def _check(paper, item: PreparedClaim, budget, cache, debug, max_seconds) -> Result:
-    return _attempt(paper, item, budget, cache, debug, max_seconds)[0]
-
-
 def _attempt(paper, item: PreparedClaim, budget, cache, debug, max_seconds) -> tuple[Result, bool]:
     """The verdict, and whether the time limit stopped the derivation."""
     ctx = CheckContext(paper, item.claim, budget, cache)

@@ -30,11 +30,6 @@ def parse_mask(text: str, lowest: int | None, arity: int = 2) -> Laurent:
     return a
 
 
-def parse_family(text: str, lowest: int | None, name: str, arity: int = 2):
-    """A mask polynomial in one parameter, as a Laurent polynomial over Q[name]."""
-    return Laurent.from_scheme(_family_scheme(arity, text, lowest, name), name)
-
-
 def _family_scheme(arity: int, text: str, lowest: int | None, name: str):
     scheme = scheme_from_text(arity, text, lowest, parameter=name)
     if all(c == 0 for c in scheme.mask.values()):

@@ -12,8 +12,8 @@ from typing import Any
 
 import sympy
 
-from ...analysis.halfangle import NotReducible, Undecided
 from ...analysis.level_results import RELATIONS
+from ...analysis.ratfun import NotReducible, Undecided
 from ..base import Stated, inconclusive, refuted, register, verified
 from ..level_base import (
     MAX_KMIN,

@@ -14,8 +14,8 @@ import flint
 import sympy
 
 from ...analysis.exacttext import exact_text
-from ...analysis.halfangle import NotReducible, Undecided
 from ...analysis.level_results import NoLimit
+from ...analysis.ratfun import NotReducible, Undecided
 from ...core.laurent import Laurent
 from ...core.symbolic import Z
 from ..base import Stated, bad, inconclusive, refuted, register, verified

@@ -15,9 +15,9 @@ from dataclasses import dataclass
 import sympy
 
 from ...analysis.arbeval import NotEvaluable
-from ...analysis.halfangle import NotReducible, Undecided
 from ...analysis.level_results import NoLimit
 from ...analysis.level_smoothness import DIVIDED_DIFFERENCES, DYN_LEVIN_1995
+from ...analysis.ratfun import NotReducible, Undecided
 from ..base import Stated, bad, gap, inconclusive, refuted, register, verified
 from ..level_base import LevelKind, level_analysis, level_domain, masks_exist, method_of
 

@@ -12,7 +12,7 @@ from typing import Any
 
 import sympy
 
-from ...analysis.halfangle import NotReducible, Undecided
+from ...analysis.ratfun import NotReducible, Undecided
 from ...core.symbolic import Z
 from ..base import Stated, inconclusive, refuted, register, verified
 from ..level_base import (
